@@ -1,9 +1,11 @@
 //! `illum`: the command-line face of the Illum core. Every subcommand takes `--json` and then
 //! prints exactly one JSON object on stdout; bad input exits with status 2 and one line on stderr.
 
+mod catalog;
 mod gouraud;
 mod render;
 mod report;
+mod trace;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -21,8 +23,12 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Render a built-in scene to a PNG file.
+    /// Render a scene of the catalog or a scene file to a PNG file.
     Render(render::Args),
+    /// Run a step trace of the catalog and print its steps.
+    Trace(trace::Args),
+    /// List every scene, trace and experiment with its defaults.
+    Catalog(catalog::Args),
     /// Run every error-against-run-time experiment and print the table.
     Report(report::Args),
     /// Gouraud-shade one screen triangle as the slides do (direct or incremental), in f64.
@@ -68,11 +74,15 @@ fn main() -> ExitCode {
     };
     let json = match &cli.command {
         Command::Render(a) => a.json,
+        Command::Trace(a) => a.json,
+        Command::Catalog(a) => a.json,
         Command::Report(a) => a.json,
         Command::Gouraud(a) => a.json,
     };
     let outcome = std::panic::catch_unwind(|| match &cli.command {
         Command::Render(a) => render::run(a),
+        Command::Trace(a) => trace::run(a),
+        Command::Catalog(a) => catalog::run(a),
         Command::Report(a) => report::run(a),
         Command::Gouraud(a) => gouraud::run(a),
     });

@@ -1,17 +1,22 @@
-//! `illum render --scene NAME --width W --height H --out FILE.png [--json]`
+//! `illum render --scene NAME|FILE.json [--params JSON] [--shading M] --width W --height H
+//! --out FILE.png [--json]`: any scene of the catalog (`illum catalog` lists them), or a scene
+//! file, rendered to PNG. A scene with several images writes `FILE.png`, `FILE-1.png`, …
 
 use crate::Output;
+use illum::catalog::{Screen, Session};
 use illum::image::RgbaImage;
-use illum::scene::lambert_sphere;
-use serde_json::json;
-use std::path::PathBuf;
+use illum::measure::InstantClock;
+use serde_json::{json, Value};
+use std::path::{Path, PathBuf};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// Built-in scene: lambert-sphere, teapot.
+    /// A scene of the catalog (lambert-sphere, polygon-scene, teapot, shading-compare, …) or a
+    /// scene file (`*.json`, see ARCHITECTURE.md "Scene files").
     #[arg(long)]
     pub scene: String,
-    /// teapot: the shading method (default phong; `exact` is the exact-normal reference).
+    /// The polygon scenes and scene files: the shading method (default phong; `exact` is the
+    /// exact-normal reference).
     #[arg(long, value_parser = ["flat", "gouraud", "phong", "exact"])]
     pub shading: Option<String>,
     #[arg(long, default_value_t = 512)]
@@ -21,8 +26,9 @@ pub struct Args {
     /// The PNG file to write.
     #[arg(long)]
     pub out: PathBuf,
-    /// Scene parameters as a JSON object, e.g. '{"kd":0.5,"samples":4}' (lambert-sphere) or
-    /// '{"tessellation":4,"illumination":{"ia":0.5}}' (teapot).
+    /// The scene's parameters as a JSON object, e.g. '{"kd":0.5,"samples":4}' (lambert-sphere)
+    /// or '{"tessellation":4,"illumination":{"ia":0.5}}' (teapot); `illum catalog --json` lists
+    /// every scene's defaults.
     #[arg(long, default_value = "{}")]
     pub params: String,
     /// Print one JSON object instead of text.
@@ -30,79 +36,129 @@ pub struct Args {
     pub json: bool,
 }
 
-pub fn run(a: &Args) -> Result<Output, String> {
-    if a.shading.is_some() && a.scene != "teapot" {
-        return Err(format!(
-            "--shading: only the teapot scene has a shading method, not '{}'",
-            a.scene
-        ));
+/// The catalog entry and parameters `--scene`, `--params` and `--shading` name.
+fn request(a: &Args) -> Result<(String, Value), String> {
+    let mut params: Value = serde_json::from_str(&a.params)
+        .map_err(|e| format!("--params: not valid JSON ({})", short(&e.to_string())))?;
+    if !params.is_object() {
+        return Err("--params: must be a JSON object".into());
     }
-    let start = std::time::Instant::now();
-    let (img, stats) = match a.scene.as_str() {
-        "lambert-sphere" => {
-            let p = lambert_sphere::Params::from_json(&a.params).map_err(|e| e.to_string())?;
-            let out = lambert_sphere::render(&p, a.width, a.height).map_err(|e| e.to_string())?;
-            let stats = serde_json::to_value(&out.stats).map_err(|e| e.to_string())?;
-            (out.to_image(), stats)
-        }
-        "teapot" => teapot(a)?,
-        other => {
-            return Err(format!(
-                "--scene: unknown scene '{other}' (known: {})",
-                illum::scene::BUILT_IN.join(", ")
-            ))
-        }
+    let name = if a.scene.ends_with(".json") {
+        let text =
+            std::fs::read_to_string(&a.scene).map_err(|e| format!("--scene {}: {e}", a.scene))?;
+        let scene: Value = serde_json::from_str(&text).map_err(|e| {
+            format!(
+                "--scene {}: not valid JSON ({})",
+                a.scene,
+                short(&e.to_string())
+            )
+        })?;
+        params["scene"] = scene;
+        "scene-file".to_string()
+    } else {
+        a.scene.clone()
     };
+    if let Some(method) = &a.shading {
+        if !["polygon-scene", "teapot", "scene-file"].contains(&name.as_str()) {
+            return Err(format!(
+                "--shading: only the polygon scenes and scene files have a shading method, not '{}'",
+                a.scene
+            ));
+        }
+        params["shading"] = json!(method);
+    }
+    Ok((name, params))
+}
+
+fn short(s: &str) -> &str {
+    s.split(" at line ").next().unwrap_or(s)
+}
+
+pub fn run(a: &Args) -> Result<Output, String> {
+    let (name, params) = request(a)?;
+    check_out(&a.out)?;
+    let mut session = Session::new(Box::new(InstantClock::new()));
+    let start = std::time::Instant::now();
+    let out = session
+        .render(&name, &params.to_string(), &Screen::new(a.width, a.height))
+        .map_err(|e| e.to_string())?;
     let ms = start.elapsed().as_secs_f64() * 1000.0;
-    write_png(&img, &a.out)?;
+    let paths: Vec<PathBuf> = (0..out.images.len()).map(|k| numbered(&a.out, k)).collect();
+    for (img, path) in out.images.iter().zip(&paths) {
+        write_png(img, path)?;
+    }
+    let first = &out.images[0];
     Ok(Output {
         json: json!({
             "scene": a.scene,
-            "width": img.width,
-            "height": img.height,
+            "width": first.width,
+            "height": first.height,
             "out": a.out.display().to_string(),
+            "images": paths.iter().map(|p| p.display().to_string()).collect::<Vec<_>>(),
             "ms": ms,
-            "stats": stats,
+            "stats": out.stats,
         }),
         text: format!(
             "rendered {} at {}×{} in {:.1} ms → {}\n",
             a.scene,
-            img.width,
-            img.height,
+            first.width,
+            first.height,
             ms,
-            a.out.display()
+            paths
+                .iter()
+                .map(|p| p.display().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
         ),
     })
 }
 
-/// Writes RGBA pixels as PNG, with a one-line error naming the file.
-pub fn write_png(img: &RgbaImage, path: &std::path::Path) -> Result<(), String> {
-    image::save_buffer(
-        path,
+/// `FILE.png` for the first image, `FILE-k.png` for image k.
+fn numbered(out: &Path, k: usize) -> PathBuf {
+    if k == 0 {
+        return out.to_path_buf();
+    }
+    let stem = out.file_stem().and_then(|s| s.to_str()).unwrap_or("image");
+    out.with_file_name(format!("{stem}-{k}.png"))
+}
+
+/// Checks `--out` before any work: a `.png` name in a folder that exists.
+fn check_out(out: &Path) -> Result<(), String> {
+    if out.extension().and_then(|e| e.to_str()) != Some("png") {
+        return Err(format!("--out {}: must name a .png file", out.display()));
+    }
+    let dir = match out.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    if !dir.is_dir() {
+        return Err(format!(
+            "--out {}: the folder {} does not exist",
+            out.display(),
+            dir.display()
+        ));
+    }
+    Ok(())
+}
+
+/// Writes RGBA pixels as PNG through a temporary file renamed into place, so that a failed
+/// write never leaves a partial file; the error names the file.
+pub fn write_png(img: &RgbaImage, path: &Path) -> Result<(), String> {
+    let tmp = path.with_extension(format!("png.tmp{}", std::process::id()));
+    let written = image::save_buffer_with_format(
+        &tmp,
         &img.pixels,
         img.width,
         img.height,
         image::ExtendedColorType::Rgba8,
+        image::ImageFormat::Png,
     )
     .map_err(|e| format!("--out {}: {e}", path.display()))
-}
-
-/// The teapot under the polygon renderer: `--params` is the polygon scene's JSON
-/// (`illum::raster::scene::Params`), `--shading` overrides its method.
-fn teapot(a: &Args) -> Result<(RgbaImage, serde_json::Value), String> {
-    use illum::raster::{scene, Shading};
-    let mut p = scene::Params::from_json(&a.params).map_err(|e| e.to_string())?;
-    if p.mesh != scene::MeshKind::Teapot {
-        return Err("--params: mesh must be \"teapot\" for --scene teapot".into());
-    }
-    if let Some(name) = &a.shading {
-        p.shading = Shading::from_name(name).map_err(|e| format!("--{e}"))?;
-    }
-    let frame = scene::render_scene(&p, a.width, a.height).map_err(|e| e.to_string())?;
-    let stats = serde_json::json!({
-        "shading": p.shading,
-        "tessellation": p.tessellation(),
-        "render": frame.stats,
+    .and_then(|_| {
+        std::fs::rename(&tmp, path).map_err(|e| format!("--out {}: {e}", path.display()))
     });
-    Ok((frame.to_image(), stats))
+    if written.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    written
 }

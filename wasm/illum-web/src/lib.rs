@@ -1,12 +1,12 @@
-//! Thin wasm-bindgen bindings of the Illum core for the browser worker.
-//!
-//! Parameters come in as small JSON objects, pixels go out as RGBA bytes (the worker transfers the
-//! buffer), stats and traces as JSON text. No algorithm lives here.
+//! Thin wasm-bindgen bindings of the Illum core for the browser worker: one [`Engine`] per
+//! worker holds a session of the core's catalog; requests come in as a catalog name and JSON
+//! parameters, pixels go out as RGBA bytes (the worker transfers the buffer), stats, traces and
+//! curves as JSON text. No algorithm and no dispatch table live here: every name is looked up in
+//! `illum::catalog`.
 
-use illum::image::RgbaImage;
-use illum::measure::{self, Clock};
-use illum::raster::{self, renderer::Shading};
-use illum::scene::lambert_sphere;
+use illum::catalog::{catalog, Screen, Session};
+use illum::image::{RgbaImage, Rows};
+use illum::measure::Clock;
 use std::sync::Mutex;
 use wasm_bindgen::prelude::*;
 
@@ -49,8 +49,13 @@ pub fn test_panic(message: &str) {
     panic!("test panic: {message}");
 }
 
-/// One rendered frame: one or more RGBA images (a widget showing a method beside its difference
-/// image gets both from one request) plus the renderer's stats as JSON.
+/// The catalog's listing (names, defaults, parameter specs) as JSON.
+#[wasm_bindgen]
+pub fn catalog_json() -> String {
+    serde_json::to_string(&catalog().listing()).unwrap_or_default()
+}
+
+/// One rendered frame (or band of one): one or more RGBA images plus the stats as JSON.
 #[wasm_bindgen]
 pub struct Frame {
     images: Vec<RgbaImage>,
@@ -81,190 +86,6 @@ impl Frame {
     }
 }
 
-fn js_err(e: impl std::fmt::Display) -> JsError {
-    JsError::new(&e.to_string())
-}
-
-fn frame(images: Vec<RgbaImage>, stats: &impl serde::Serialize) -> Result<Frame, JsError> {
-    Ok(Frame {
-        images,
-        stats: serde_json::to_string(stats).map_err(js_err)?,
-    })
-}
-
-/// Milliseconds since `t0` on the worker's clock.
-fn since(t0: f64) -> f64 {
-    performance_now() - t0
-}
-
-/// Renders the named scene with its JSON parameters at `width × height`.
-#[wasm_bindgen]
-pub fn render(scene: &str, params_json: &str, width: u32, height: u32) -> Result<Frame, JsError> {
-    match scene {
-        "lambert-sphere" => {
-            let p = lambert_sphere::Params::from_json(params_json).map_err(js_err)?;
-            let out = lambert_sphere::render(&p, width, height).map_err(js_err)?;
-            frame(vec![out.to_image()], &out.stats)
-        }
-        "polygon-scene" => {
-            let p = raster::scene::Params::from_json(params_json).map_err(js_err)?;
-            let out = raster::scene::render_scene(&p, width, height).map_err(js_err)?;
-            frame(vec![out.to_image()], &out.stats)
-        }
-        "shading-compare" => shading_compare(params_json, width, height),
-        other => Err(JsError::new(&format!("unknown scene '{other}'"))),
-    }
-}
-
-#[derive(serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-struct CompareParams {
-    #[serde(default)]
-    scene: raster::scene::Params,
-    /// The methods to show, each with its difference image (default flat, Gouraud, Phong).
-    #[serde(default = "default_methods")]
-    methods: Vec<Shading>,
-    /// Scale of the difference images (default 4: a difference of 0.25 shows at full colour).
-    #[serde(default = "default_gain")]
-    gain: f32,
-}
-
-fn default_methods() -> Vec<Shading> {
-    vec![Shading::Flat, Shading::Gouraud, Shading::Phong]
-}
-
-fn default_gain() -> f32 {
-    4.0
-}
-
-#[derive(serde::Serialize)]
-struct MethodStats {
-    shading: Shading,
-    rmse: f64,
-    /// The brightest covered pixel ([`raster::Frame::peak`]).
-    peak: f32,
-    ms: f64,
-    covered_pixels: u64,
-    stats: raster::renderer::Stats,
-}
-
-#[derive(serde::Serialize)]
-struct CompareStats {
-    reference_ms: f64,
-    /// The brightest covered pixel of the exact-normal reference.
-    reference_peak: f32,
-    triangles: u64,
-    methods: Vec<MethodStats>,
-}
-
-/// Each method of `methods` and its difference against the exact-normal reference: images come
-/// as `[method₀, difference₀, method₁, difference₁, …]`; the mesh and the reference are built once.
-fn shading_compare(params_json: &str, width: u32, height: u32) -> Result<Frame, JsError> {
-    let cp: CompareParams = serde_json::from_str(params_json)
-        .map_err(|e| JsError::new(&format!("shading-compare parameters: {e}")))?;
-    if cp.methods.is_empty() || cp.methods.len() > 4 {
-        return Err(JsError::new("methods: give one to four shading methods"));
-    }
-    // build_mesh validates the scene parameters.
-    let mesh = cp.scene.build_mesh().map_err(js_err)?;
-    let t0 = performance_now();
-    let reference = raster::scene::render_mesh(&cp.scene, &mesh, Shading::Exact, width, height)
-        .map_err(js_err)?;
-    let reference_ms = since(t0);
-    let mut images = Vec::new();
-    let mut methods = Vec::new();
-    for &shading in &cp.methods {
-        let t0 = performance_now();
-        let f =
-            raster::scene::render_mesh(&cp.scene, &mesh, shading, width, height).map_err(js_err)?;
-        let ms = since(t0);
-        let (stats, peak) = (f.stats, f.peak());
-        let c = raster::scene::compare_frames(f, reference.clone());
-        images.push(c.frame.to_image());
-        images.push(c.difference_image(cp.gain));
-        methods.push(MethodStats {
-            shading,
-            rmse: c.rmse,
-            peak,
-            ms,
-            covered_pixels: c.covered_pixels,
-            stats,
-        });
-    }
-    let stats = CompareStats {
-        reference_ms,
-        reference_peak: reference.peak(),
-        triangles: mesh.triangles.len() as u64,
-        methods,
-    };
-    frame(images, &stats)
-}
-
-#[derive(serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-struct GouraudParams {
-    tri: [raster::gouraud::Vertex; 3],
-    width: u32,
-    height: u32,
-    #[serde(default)]
-    evaluation: raster::gouraud::Evaluation,
-}
-
-#[derive(serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-struct NormalsParams {
-    tri: [raster::phong::NormalVertex; 3],
-    width: u32,
-    height: u32,
-    #[serde(default)]
-    illumination: raster::model::Illumination,
-}
-
-/// The polygon scene rendered at `width × height` and read along scanline `row`.
-#[derive(serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-struct ProfileParams {
-    #[serde(default)]
-    scene: raster::scene::Params,
-    width: u32,
-    height: u32,
-    row: u32,
-    #[serde(default = "default_min_jump")]
-    min_jump: f64,
-}
-
-fn default_min_jump() -> f64 {
-    raster::profile::DEFAULT_MIN_JUMP
-}
-
-/// Runs an algorithm with its step trace recorded and returns the result as JSON: the stepper
-/// widgets replay it instead of recomputing anything.
-#[wasm_bindgen]
-pub fn trace(kind: &str, params_json: &str) -> Result<String, JsError> {
-    let bad = |e: serde_json::Error| JsError::new(&format!("{kind} parameters: {e}"));
-    match kind {
-        "gouraud" => {
-            let p: GouraudParams = serde_json::from_str(params_json).map_err(bad)?;
-            let g = raster::gouraud::rasterize(&p.tri, p.width, p.height, p.evaluation, true)
-                .map_err(js_err)?;
-            serde_json::to_string(&g).map_err(js_err)
-        }
-        "phong-normals" => {
-            let p: NormalsParams = serde_json::from_str(params_json).map_err(bad)?;
-            let rows = raster::phong::rasterize_normals(&p.tri, p.width, p.height, &p.illumination)
-                .map_err(js_err)?;
-            serde_json::to_string(&rows).map_err(js_err)
-        }
-        "scanline-profile" => {
-            let p: ProfileParams = serde_json::from_str(params_json).map_err(bad)?;
-            let f = raster::scene::render_scene(&p.scene, p.width, p.height).map_err(js_err)?;
-            let profile = raster::profile::scanline(&f, p.row, p.min_jump).map_err(js_err)?;
-            serde_json::to_string(&profile).map_err(js_err)
-        }
-        other => Err(JsError::new(&format!("unknown trace '{other}'"))),
-    }
-}
-
 struct PerformanceClock;
 
 impl Clock for PerformanceClock {
@@ -273,10 +94,191 @@ impl Clock for PerformanceClock {
     }
 }
 
-/// Runs one error-against-run-time experiment, timed in the browser; returns the curve as JSON.
+/// The core's session for one worker: it keeps built meshes and experiment runs between
+/// requests.
 #[wasm_bindgen]
-pub fn run_experiment(name: &str, params_json: &str) -> Result<String, JsError> {
-    let e = measure::experiments::by_name(name, params_json).map_err(js_err)?;
-    let curve = measure::run(&e, &PerformanceClock);
-    serde_json::to_string(&curve).map_err(js_err)
+pub struct Engine {
+    session: Session,
+}
+
+fn js_err(e: String) -> JsError {
+    JsError::new(&e)
+}
+
+#[wasm_bindgen]
+impl Engine {
+    #[wasm_bindgen(constructor)]
+    pub fn new() -> Engine {
+        Engine::with_clock(Box::new(PerformanceClock))
+    }
+
+    /// Renders catalog scene `name` with its JSON parameters on a `width × height` screen,
+    /// the rows `row_begin .. row_end` of it (`row_end = 0`: all rows).
+    pub fn render(
+        &mut self,
+        name: &str,
+        params_json: &str,
+        width: u32,
+        height: u32,
+        row_begin: u32,
+        row_end: u32,
+    ) -> Result<Frame, JsError> {
+        self.render_frame(name, params_json, width, height, row_begin, row_end)
+            .map_err(js_err)
+    }
+
+    /// Runs catalog trace `name` and returns the recorded steps as JSON.
+    pub fn trace(&mut self, name: &str, params_json: &str) -> Result<String, JsError> {
+        self.trace_json(name, params_json).map_err(js_err)
+    }
+
+    /// Runs the next step of an experiment (timed in the browser); returns `{curve, done}` JSON.
+    pub fn experiment_step(&mut self, name: &str, params_json: &str) -> Result<String, JsError> {
+        self.experiment_step_json(name, params_json).map_err(js_err)
+    }
+
+    /// A link's state for entry `name` restored by the core: `{value, problems}` JSON.
+    pub fn sanitize(&self, name: &str, raw_json: &str) -> Result<String, JsError> {
+        sanitize_json(name, raw_json).map_err(js_err)
+    }
+}
+
+impl Default for Engine {
+    fn default() -> Self {
+        Engine::new()
+    }
+}
+
+// The bodies of the bindings, as plain Rust so that they are tested natively.
+impl Engine {
+    pub fn with_clock(clock: Box<dyn Clock>) -> Engine {
+        Engine {
+            session: Session::new(clock),
+        }
+    }
+
+    pub fn render_frame(
+        &mut self,
+        name: &str,
+        params_json: &str,
+        width: u32,
+        height: u32,
+        row_begin: u32,
+        row_end: u32,
+    ) -> Result<Frame, String> {
+        let rows = (row_end != 0).then_some(Rows {
+            begin: row_begin,
+            end: row_end,
+        });
+        let screen = Screen {
+            width,
+            height,
+            rows,
+        };
+        let out = self
+            .session
+            .render(name, params_json, &screen)
+            .map_err(|e| e.to_string())?;
+        Ok(Frame {
+            images: out.images,
+            stats: out.stats.to_string(),
+        })
+    }
+
+    pub fn trace_json(&mut self, name: &str, params_json: &str) -> Result<String, String> {
+        self.session
+            .trace(name, params_json)
+            .map(|v| v.to_string())
+            .map_err(|e| e.to_string())
+    }
+
+    pub fn experiment_step_json(
+        &mut self,
+        name: &str,
+        params_json: &str,
+    ) -> Result<String, String> {
+        let step = self
+            .session
+            .experiment_step(name, params_json)
+            .map_err(|e| e.to_string())?;
+        serde_json::to_string(&step).map_err(|e| e.to_string())
+    }
+}
+
+pub fn sanitize_json(name: &str, raw_json: &str) -> Result<String, String> {
+    // A link that is not JSON at all is sanitized like any other non-object: defaults, named.
+    let raw = serde_json::from_str(raw_json).unwrap_or(serde_json::Value::String(String::new()));
+    let out = catalog().sanitize(name, &raw).map_err(|e| e.to_string())?;
+    serde_json::to_string(&out).map_err(|e| e.to_string())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use illum::measure::InstantClock;
+
+    fn engine() -> Engine {
+        Engine::with_clock(Box::new(InstantClock::new()))
+    }
+
+    #[test]
+    fn render_moves_pixels_out_once() {
+        let mut e = engine();
+        let mut f = e
+            .render_frame("lambert-sphere", "{}", 16, 12, 0, 0)
+            .unwrap();
+        assert_eq!((f.image_count(), f.width(0), f.height(0)), (1, 16, 12));
+        assert_eq!(f.take_pixels(0).len(), 16 * 12 * 4);
+        assert!(f.take_pixels(0).is_empty());
+        assert_eq!((f.width(7), f.take_pixels(7).len()), (0, 0));
+        let stats: serde_json::Value = serde_json::from_str(&f.stats_json()).unwrap();
+        assert!(stats["work"]["shaded_samples"].as_u64().unwrap() > 0);
+    }
+
+    #[test]
+    fn a_band_has_the_band_height() {
+        let mut e = engine();
+        let f = e
+            .render_frame("polygon-scene", "{}", 32, 24, 8, 20)
+            .unwrap();
+        assert_eq!((f.width(0), f.height(0)), (32, 12));
+        assert!(e
+            .render_frame("polygon-scene", "{}", 32, 24, 20, 8)
+            .is_err());
+    }
+
+    #[test]
+    fn errors_are_one_line_messages() {
+        let mut e = engine();
+        let msg = e.render_frame("nope", "{}", 8, 8, 0, 0).err().unwrap();
+        assert!(msg.starts_with("unknown scene 'nope'"), "{msg}");
+        let msg = e.trace_json("gouraud", "{").unwrap_err();
+        assert!(
+            msg.contains("not valid JSON") && !msg.contains('\n'),
+            "{msg}"
+        );
+    }
+
+    #[test]
+    fn traces_experiments_and_links_are_json() {
+        let mut e = engine();
+        let t: serde_json::Value =
+            serde_json::from_str(&e.trace_json("gouraud", "{}").unwrap()).unwrap();
+        assert!(t["pixels"].as_array().unwrap().len() > 10);
+        let s: serde_json::Value = serde_json::from_str(
+            &e.experiment_step_json("lambert-supersampling", "{}")
+                .unwrap(),
+        )
+        .unwrap();
+        assert_eq!(s["done"], false);
+        let l: serde_json::Value =
+            serde_json::from_str(&sanitize_json("lambert-sphere", "{\"kd\": 9}").unwrap()).unwrap();
+        assert_eq!(l["value"]["kd"], 0.8);
+        assert_eq!(l["problems"].as_array().unwrap().len(), 1);
+        let junk: serde_json::Value =
+            serde_json::from_str(&sanitize_json("lambert-sphere", "not json").unwrap()).unwrap();
+        assert_eq!(junk["problems"].as_array().unwrap().len(), 1);
+        let listing: serde_json::Value = serde_json::from_str(&catalog_json()).unwrap();
+        assert!(listing["scenes"].as_array().unwrap().len() >= 4);
+    }
 }

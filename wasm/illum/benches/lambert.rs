@@ -1,7 +1,8 @@
 //! `cargo bench --bench lambert`: the lambert sphere at 512×512, natively, per samples setting.
 //! Prints median, min and max over many frames; asserts nothing.
 
-use illum::scene::lambert_sphere::{render, Params};
+use illum::image::Rows;
+use illum::scene::lambert_sphere::{render, LambertSphere as Params};
 use std::time::Instant;
 
 fn main() {
@@ -15,9 +16,9 @@ fn main() {
                 ..Params::default()
             };
             let t = Instant::now();
-            let out = render(&p, 512, 512).expect("valid parameters");
+            let out = render(&p, 512, 512, Rows::all(512)).expect("valid parameters");
             times.push(t.elapsed().as_secs_f64() * 1e3);
-            checksum += out.values[512 * 256 + 256];
+            checksum += out.values[512 * 256 + 256].x;
         }
         times.sort_by(f64::total_cmp);
         println!(

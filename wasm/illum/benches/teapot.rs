@@ -2,8 +2,12 @@
 //! Phong-shaded at 512 × 512, frame by frame into one kept renderer (as the widget draws), with
 //! flat and Gouraud for comparison. Prints median, min and max over the frames.
 
+use glam::Vec3;
 use illum::geometry::teapot;
-use illum::raster::{Camera, Illumination, Options, Renderer, Shading};
+use illum::image::Rows;
+use illum::raster::{Options, Renderer, Shading};
+use illum::scene::plan;
+use illum::scene::polygon::PolygonScene;
 use std::time::Instant;
 
 const FRAMES: usize = 120;
@@ -12,9 +16,10 @@ const SIDE: u32 = 512;
 fn main() {
     let mesh = teapot(10).expect("teapot");
     assert!(mesh.triangles.len() >= 6000);
-    let camera = Camera::default();
-    let model = Illumination::default();
-    let mut renderer = Renderer::new(SIDE, SIDE).expect("renderer");
+    let scene = PolygonScene::default().scene();
+    let lighting = plan(&scene).lighting::<Vec3>(&scene);
+    let material = scene.material_of(0).coefficients::<Vec3>();
+    let mut renderer = Renderer::new(SIDE, SIDE, Rows::all(SIDE)).expect("renderer");
     println!(
         "teapot: {} triangles, {SIDE}×{SIDE}, {FRAMES} frames each",
         mesh.triangles.len()
@@ -26,7 +31,14 @@ fn main() {
             let start = Instant::now();
             renderer.clear();
             let stats = renderer
-                .draw(&mesh, &camera, &model, shading, &Options::default())
+                .draw(
+                    &mesh,
+                    &material,
+                    &scene.camera,
+                    &lighting,
+                    shading,
+                    &Options::default(),
+                )
                 .expect("draw");
             ms.push(start.elapsed().as_secs_f64() * 1e3);
             written = stats.fragments - stats.depth_rejected;

@@ -42,18 +42,34 @@ pub fn panic_message(info: &std::panic::PanicHookInfo<'_>) -> String {
         .unwrap_or_else(|| "unknown panic".into())
 }
 
+/// A number as a message shows it: short in every case (`1e308`, not 309 digits; `1e-9`, not a
+/// string of zeros), exact for the short decimals a user types (`0.25`, `1.5`, `4096`).
+pub fn fmt_num(v: f64) -> String {
+    let a = v.abs();
+    if v.is_finite() && a != 0.0 && !(1e-4..1e6).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 /// Checks that `value` is finite and within `[lo, hi]`, naming `path` otherwise.
 pub fn check_range(path: &str, value: f64, lo: f64, hi: f64) -> Result<(), Error> {
     if !value.is_finite() {
         return Err(Error::param(
             path,
-            format!("must be a finite number, got {value}"),
+            format!("must be a finite number, got {}", fmt_num(value)),
         ));
     }
     if value < lo || value > hi {
         return Err(Error::param(
             path,
-            format!("must lie in [{lo}, {hi}], got {value}"),
+            format!(
+                "must lie in [{}, {}], got {}",
+                fmt_num(lo),
+                fmt_num(hi),
+                fmt_num(value)
+            ),
         ));
     }
     Ok(())
@@ -69,5 +85,20 @@ mod tests {
         assert_eq!(e.to_string(), "kd: must lie in [0, 1], got 1.5");
         assert!(check_range("kd", f64::NAN, 0.0, 1.0).is_err());
         assert!(check_range("kd", 1.0, 0.0, 1.0).is_ok());
+        assert_eq!(
+            check_range("x", 1e308, -1e6, 1e6).unwrap_err().to_string(),
+            "x: must lie in [-1e6, 1e6], got 1e308"
+        );
+    }
+
+    #[test]
+    fn numbers_in_messages_are_short() {
+        assert_eq!(fmt_num(0.25), "0.25");
+        assert_eq!(fmt_num(4096.0), "4096");
+        assert_eq!(fmt_num(0.0), "0");
+        assert_eq!(fmt_num(1e308), "1e308");
+        assert_eq!(fmt_num(-2.5e-9), "-2.5e-9");
+        assert_eq!(fmt_num(f64::NAN), "NaN");
+        assert_eq!(fmt_num(f64::INFINITY), "inf");
     }
 }

@@ -18,6 +18,56 @@ pub fn check_size(width: u32, height: u32) -> Result<(), Error> {
     Ok(())
 }
 
+/// A band of image rows `[begin, end)`: the chunk of a frame one request renders, so that a
+/// frame can be shared by several workers and a newer request can preempt between bands.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize, ts_rs::TS)]
+pub struct Rows {
+    pub begin: u32,
+    pub end: u32,
+}
+
+impl Rows {
+    /// Every row of an image `height` rows high.
+    pub fn all(height: u32) -> Rows {
+        Rows {
+            begin: 0,
+            end: height,
+        }
+    }
+
+    /// Checks `begin < end ≤ height`, naming `rows` otherwise.
+    pub fn check(&self, height: u32) -> Result<(), Error> {
+        if self.begin >= self.end || self.end > height {
+            return Err(Error::param(
+                "rows",
+                format!(
+                    "must be a band [begin, end) with begin < end ≤ {height}, got [{}, {})",
+                    self.begin, self.end
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    pub fn len(&self) -> u32 {
+        self.end.saturating_sub(self.begin)
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The band holds the image's first row: frame-wide work (per triangle, per vertex) is
+    /// counted there only, so the counts of all bands add up to the frame's.
+    pub fn is_first(&self) -> bool {
+        self.begin == 0
+    }
+
+    pub fn range(&self) -> std::ops::Range<u32> {
+        self.begin..self.end
+    }
+}
+
 #[derive(Debug, Clone, PartialEq)]
 pub struct RgbaImage {
     pub width: u32,

@@ -4,13 +4,16 @@
 //! Conventions: f32 for pixels and interactive rendering, f64 for solvers and for anything that is
 //! compared against a reference. Every public function has a finite answer or an [`Error`].
 
+pub mod catalog;
 pub mod error;
 pub mod geometry;
 pub mod image;
+pub mod light;
 pub mod measure;
 pub mod raster;
 pub mod sample;
 pub mod scene;
 pub mod shading;
+pub mod spec;
 
 pub use error::Error;

@@ -6,14 +6,15 @@
 //! - diffuse with L = +z: `k_d·I_l · ∫∫ √(1 − u² − v²) = k_d·I_l · (2π/3) r²`;
 //! - diffuse with L = +x: `k_d·I_l · ∫∫_{u>0} u = k_d·I_l · (2/3) r²`.
 
+use illum::image::Rows;
 use illum::measure::{self, experiments, InstantClock};
-use illum::scene::lambert_sphere::{render, Params, RADIUS_FRACTION};
+use illum::scene::lambert_sphere::{render, LambertSphere as Params, RADIUS_FRACTION};
 use std::f64::consts::PI;
 
 fn total(p: &Params, side: u32) -> (f64, f64) {
-    let out = render(p, side, side).unwrap();
+    let out = render(p, side, side, Rows::all(side)).unwrap();
     let r = RADIUS_FRACTION * side as f64;
-    (out.values.iter().sum(), r)
+    (out.values.iter().map(|v| v.x).sum(), r)
 }
 
 #[test]

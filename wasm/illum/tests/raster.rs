@@ -6,8 +6,14 @@ use glam::{DVec2, Vec3};
 use illum::geometry::{uv_sphere, Mesh};
 use illum::raster::gouraud::{self, Evaluation, Vertex};
 use illum::raster::scanline::for_each_span;
-use illum::raster::scene::{self, MeshKind, Params};
-use illum::raster::{render, Camera, Frame, Illumination, Light, Material, Options, Shading};
+mod common;
+use common::{grey, render, Model};
+use illum::image::Rows;
+use illum::light::Light;
+use illum::measure::compare::compare_frames;
+use illum::raster::{Camera, Frame, Options, Shading};
+use illum::scene::polygon::{MeshKind, PolygonScene as Params};
+use illum::shading::{Lighting, Material, Passes, Rgb, Specular};
 use proptest::prelude::*;
 
 // ---------------------------------------------------------------------------------------------
@@ -501,26 +507,32 @@ fn front_camera() -> Camera {
 }
 
 /// Renders `mesh` head-on with [`front_camera`], back faces culled or not.
-fn head_on(mesh: &Mesh, model: &Illumination, s: Shading, cull: bool, w: u32, h: u32) -> Frame {
+fn head_on(mesh: &Mesh, model: &Model, s: Shading, cull: bool, w: u32, h: u32) -> Frame {
     let opts = Options {
         cull_back_faces: cull,
     };
     render(mesh, &front_camera(), model, s, &opts, w, h).unwrap()
 }
 
-fn plain_light(ks: f32) -> Illumination {
-    Illumination {
-        ia: 1.0,
-        material: Material {
-            ka: 0.1,
-            kd: 0.7,
-            ks,
-            ns: 20.0,
-        },
-        lights: vec![Light::Directional {
-            direction: [0.3, 0.4, 1.0],
-            intensity: 1.0,
-        }],
+fn plain_light(ks: f64) -> Model {
+    let material = Material {
+        ka: Rgb::grey(0.1),
+        kd: Rgb::grey(0.7),
+        ks: Rgb::grey(ks),
+        ns: 20.0,
+        ..Material::default()
+    };
+    Model {
+        lighting: Lighting::new(
+            Rgb::grey(1.0),
+            &[Light::Directional {
+                direction: [0.3, 0.4, 1.0],
+                intensity: Rgb::grey(1.0),
+            }],
+            Specular::Blinn,
+            Passes::default(),
+        ),
+        material: material.coefficients(),
     }
 }
 
@@ -614,7 +626,8 @@ fn flat_gouraud_and_phong_agree_on_a_plane_with_constant_normals() {
         Shading::Exact,
     ] {
         let f = head_on(&mesh, &plain_light(0.0), s, true, 20, 20);
-        for &i in &f.intensities {
+        for k in 0..f.intensities.len() {
+            let i = grey(&f, k);
             assert!((i - want).abs() < 1e-5, "{s:?}: {i} vs {want}");
         }
     }
@@ -666,7 +679,7 @@ fn gouraud_in_3d_interpolates_vertex_intensities_linearly_in_screen_space() {
                 (k as u32 % w) as f64 + 0.5,
                 (k as u32 / w) as f64 + 0.5,
             );
-            assert!((f.intensities[k] as f64 - want).abs() < 1e-5);
+            assert!((grey(&f, k) as f64 - want).abs() < 1e-5);
         }
     }
     assert!(n > 200);
@@ -692,7 +705,7 @@ fn back_facing_triangles_are_culled_or_drawn_as_asked() {
     // Its normal points away from the light: only the ambient term remains.
     for (k, &c) in drawn.covered.iter().enumerate() {
         if c {
-            assert!((drawn.intensities[k] - 0.1).abs() < 1e-6);
+            assert!((grey(&drawn, k) - 0.1).abs() < 1e-6);
         }
     }
 }
@@ -772,7 +785,7 @@ fn bad_renderer_parameters_are_errors() {
     cam.look_at = cam.position;
     assert!(render(&mesh, &cam, &model, Shading::Flat, &opts, 8, 8).is_err());
     let mut cam = front_camera();
-    cam.fov_deg = f32::NAN;
+    cam.fov_deg = f64::NAN;
     assert!(render(&mesh, &cam, &model, Shading::Flat, &opts, 8, 8).is_err());
     // A degenerate `up` still gives a view (documented fallback).
     let mut cam = front_camera();
@@ -815,7 +828,7 @@ fn the_teapot_has_no_pinholes() {
         ..Params::default()
     };
     let (w, h) = (160u32, 160u32);
-    let f = scene::render_scene(&p, w, h).unwrap();
+    let f = p.render(w, h).unwrap();
     assert_no_pinholes(&f);
     assert!(f.intensities.iter().all(|i| i.is_finite()));
 }
@@ -830,7 +843,7 @@ fn shading_methods_rank_as_the_lecture_says_on_a_coarse_sphere() {
             shading: s,
             ..Params::default()
         };
-        scene::compare(&p, 96, 96).unwrap().rmse
+        compare(&p, 96, 96)
     };
     let (f, g, ph) = (
         rmse(Shading::Flat),
@@ -843,11 +856,27 @@ fn shading_methods_rank_as_the_lecture_says_on_a_coarse_sphere() {
         shading: Shading::Exact,
         ..Params::default()
     };
-    assert_eq!(scene::compare(&exact, 32, 32).unwrap().rmse, 0.0);
+    assert_eq!(compare(&exact, 32, 32), 0.0);
+}
+
+/// The scene's method against its exact-normal reference: the RMSE.
+fn compare(p: &Params, w: u32, h: u32) -> f64 {
+    let mesh = p.build_mesh().unwrap();
+    let frame = p.render_mesh(&mesh, p.shading, w, h, Rows::all(h)).unwrap();
+    let reference = p
+        .render_mesh(&mesh, Shading::Exact, w, h, Rows::all(h))
+        .unwrap();
+    compare_frames(frame, reference).rmse
 }
 
 #[test]
 fn scene_parameters_are_validated_by_name() {
+    #[allow(non_snake_case)]
+    mod Params {
+        pub fn from_json(t: &str) -> Result<super::Params, illum::Error> {
+            illum::spec::parse("polygon-scene", t)
+        }
+    }
     assert!(Params::from_json("{}").is_ok());
     let e = Params::from_json(r#"{"tessellation": 0}"#).unwrap_err();
     assert!(e.to_string().starts_with("tessellation:"), "{e}");
@@ -856,7 +885,10 @@ fn scene_parameters_are_validated_by_name() {
     assert!(Params::from_json(r#"{"shading": "toon"}"#).is_err());
     assert!(Params::from_json(r#"{"bogus": 1}"#).is_err());
     let e = Params::from_json(r#"{"illumination": {"material": {"kd": 2}}}"#).unwrap_err();
-    assert!(e.to_string().starts_with("material.kd:"), "{e}");
+    assert!(
+        e.to_string().starts_with("illumination.material.kd:"),
+        "{e}"
+    );
     let e = Params::from_json(r#"{"camera": {"fov_deg": 0}}"#).unwrap_err();
     assert!(e.to_string().starts_with("camera.fov_deg:"), "{e}");
     assert_eq!(Shading::from_name("gouraud").unwrap(), Shading::Gouraud);

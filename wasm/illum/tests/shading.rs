@@ -3,13 +3,21 @@
 //! while Phong and the exact-normal reference find it. Expected values are derived here from the
 //! geometry, independently of the renderer.
 
+mod common;
+use common::{render, Model};
 use glam::Vec3;
 use illum::geometry::uv_sphere;
-use illum::raster::{render, Camera, Frame, Illumination, Light, Material, Options, Shading};
+use illum::light::Light;
+use illum::raster::{Camera, Frame, Options, Shading};
+use illum::shading::{Lighting, Material, Passes, Rgb, Specular};
 
 const CENTRE: Vec3 = Vec3::ZERO;
 const RADIUS: f32 = 1.6;
-const EYE: [f32; 3] = [0.0, -6.0, 0.5];
+const EYE: [f64; 3] = [0.0, -6.0, 0.5];
+
+fn eye() -> Vec3 {
+    glam::DVec3::from(EYE).as_vec3()
+}
 
 fn camera() -> Camera {
     Camera {
@@ -23,23 +31,29 @@ fn camera() -> Camera {
 
 /// Specular only (k_d = 0), so the brightest point of the surface is where N = H, with
 /// intensity k_a·I_a + I_l·k_s exactly.
-fn specular_model(direction: Vec3, ns: f32) -> Illumination {
-    Illumination {
-        ia: 1.0,
-        material: Material {
-            ka: 0.1,
-            kd: 0.0,
-            ks: 0.9,
-            ns,
-        },
-        lights: vec![Light::Directional {
-            direction: direction.to_array(),
-            intensity: 1.0,
-        }],
+fn specular_model(direction: Vec3, ns: f64) -> Model {
+    let material = Material {
+        ka: Rgb::grey(0.1),
+        kd: Rgb::grey(0.0),
+        ks: Rgb::grey(0.9),
+        ns,
+        ..Material::default()
+    };
+    Model {
+        lighting: Lighting::new(
+            Rgb::grey(1.0),
+            &[Light::Directional {
+                direction: direction.as_dvec3().to_array(),
+                intensity: Rgb::grey(1.0),
+            }],
+            Specular::Blinn,
+            Passes::default(),
+        ),
+        material: material.coefficients(),
     }
 }
 
-fn draw(slices: u32, model: &Illumination, shading: Shading) -> Frame {
+fn draw(slices: u32, model: &Model, shading: Shading) -> Frame {
     let mesh = uv_sphere(CENTRE, RADIUS, slices, slices / 2).unwrap();
     render(
         &mesh,
@@ -57,7 +71,7 @@ fn draw(slices: u32, model: &Illumination, shading: Shading) -> Frame {
 /// onto the eye: `L = 2(H·V)H − V` with `H` the sphere's normal at `p`.
 fn light_mirroring_at(p: Vec3) -> Vec3 {
     let h = (p - CENTRE).normalize();
-    let v = (Vec3::from(EYE) - p).normalize();
+    let v = (eye() - p).normalize();
     2.0 * h.dot(v) * h - v
 }
 
@@ -113,7 +127,7 @@ fn gouraud_never_exceeds_its_brightest_vertex() {
             .positions
             .iter()
             .zip(&mesh.normals)
-            .map(|(&p, &n)| model.intensity(p, n, Vec3::from(EYE)))
+            .map(|(&p, &n)| model.intensity(p, n, eye()))
             .fold(0.0f32, f32::max);
         let f = render(
             &mesh,
@@ -132,7 +146,7 @@ fn gouraud_never_exceeds_its_brightest_vertex() {
 #[test]
 fn a_highlight_between_vertices_is_lost_by_gouraud_and_kept_by_phong() {
     let mesh = uv_sphere(CENTRE, RADIUS, 8, 4).unwrap();
-    let eye = Vec3::from(EYE);
+    let eye = eye();
     // The triangle whose centroid faces the eye most directly.
     let centroid = mesh
         .triangles

@@ -2,7 +2,8 @@
 
 use super::{shading_compare, Experiment, Metric};
 use crate::error::Error;
-use crate::scene::lambert_sphere::{self, Params};
+use crate::image::Rows;
+use crate::scene::lambert_sphere::{self, LambertSphere as Params};
 
 /// Every experiment, by stable name.
 pub fn all() -> Vec<Experiment> {
@@ -17,7 +18,10 @@ pub fn all() -> Vec<Experiment> {
 /// an error.
 pub fn by_name(name: &str, params_json: &str) -> Result<Experiment, Error> {
     match name {
-        LAMBERT_SUPERSAMPLING => Ok(lambert_supersampling(&Params::from_json(params_json)?)),
+        LAMBERT_SUPERSAMPLING => Ok(lambert_supersampling(&crate::spec::parse(
+            LAMBERT_SUPERSAMPLING,
+            params_json,
+        )?)),
         _ => match shading_compare::parse_name(name) {
             Some((method, mesh)) => shading_compare::with_params(method, mesh, params_json),
             None => all()
@@ -47,8 +51,8 @@ pub fn lambert_supersampling(base: &Params) -> Experiment {
                 samples: n,
                 ..base.clone()
             };
-            lambert_sphere::render(&p, LAMBERT_SIDE, LAMBERT_SIDE)
-                .map(|r| r.values)
+            lambert_sphere::render(&p, LAMBERT_SIDE, LAMBERT_SIDE, Rows::all(LAMBERT_SIDE))
+                .map(|r| r.channels())
                 .unwrap_or_default()
         }
     };

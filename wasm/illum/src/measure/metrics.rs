@@ -2,7 +2,7 @@
 
 use serde::Serialize;
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, ts_rs::TS)]
 #[serde(rename_all = "snake_case")]
 pub enum Metric {
     /// Root mean square of the differences.
@@ -14,9 +14,15 @@ pub enum Metric {
 }
 
 impl Metric {
-    /// The error of `approx` against `reference`. Slices of different lengths, or a non-finite
-    /// value, give `f64::INFINITY`: a defined "as wrong as it gets", never a NaN.
+    /// The error of `approx` against `reference`. An empty `reference` means that `approx`
+    /// already holds the differences from a reference that changes with the setting (a mesh
+    /// against its own exact shading), i.e. it is compared with zeros. Slices of different
+    /// lengths, an empty `approx`, or a non-finite value give `f64::INFINITY`: a defined "as wrong
+    /// as it gets", never a NaN.
     pub fn error(self, approx: &[f64], reference: &[f64]) -> f64 {
+        if reference.is_empty() && !approx.is_empty() {
+            return self.error(approx, &vec![0.0; approx.len()]);
+        }
         if approx.len() != reference.len() || approx.is_empty() {
             return f64::INFINITY;
         }
@@ -82,6 +88,8 @@ mod tests {
     fn degenerate_inputs_are_defined() {
         assert_eq!(Metric::Rmse.error(&[1.0], &[1.0, 2.0]), f64::INFINITY);
         assert_eq!(Metric::Rmse.error(&[], &[]), f64::INFINITY);
+        // An empty reference: the values are differences already.
+        assert!((Metric::Rmse.error(&[3.0, -4.0], &[]) - 12.5f64.sqrt()).abs() < 1e-15);
         assert_eq!(Metric::Rmse.error(&[f64::NAN], &[0.0]), f64::INFINITY);
         assert_eq!(Metric::Relative.error(&[0.5], &[0.0]), 0.5);
     }

@@ -6,6 +6,7 @@
 //! [`Clock`] (so the same code runs natively with `Instant` and in the browser with
 //! `performance.now()`) and returns `(setting, seconds, error)` points.
 
+pub mod compare;
 pub mod experiments;
 pub mod metrics;
 pub mod shading_compare;
@@ -65,7 +66,7 @@ pub struct Experiment {
 }
 
 /// One measured point of the curve.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, ts_rs::TS)]
 pub struct Point {
     pub setting: f64,
     /// Mean wall-clock seconds of one evaluation at this setting.
@@ -74,7 +75,7 @@ pub struct Point {
 }
 
 /// The measured curve of one experiment.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
 pub struct Curve {
     pub name: String,
     pub knob: String,
@@ -98,45 +99,72 @@ pub const MAX_REPEATS: u32 = 1000;
 /// batches, each repeated until [`MIN_SECONDS_PER_BATCH`] has passed; the fastest counts) and
 /// compared with the reference.
 pub fn run(e: &Experiment, clock: &dyn Clock) -> Curve {
-    let reference = (e.compute_reference)();
-    let points = e
-        .settings
-        .iter()
-        .map(|&setting| {
-            // One untimed run first, so allocation and (in the browser) JIT tier-up of a setting
-            // do not land in its timing; then the fastest of a few batches, since noise (another
-            // process, a garbage collection) only ever adds time.
-            let mut values = (e.approximate)(setting);
-            let mut seconds = f64::INFINITY;
-            for _ in 0..BATCHES {
-                let start = clock.now_seconds();
-                let mut repeats = 0u32;
-                loop {
-                    values = (e.approximate)(setting);
-                    repeats += 1;
-                    let elapsed = clock.now_seconds() - start;
-                    if elapsed >= MIN_SECONDS_PER_BATCH || repeats >= MAX_REPEATS {
-                        break;
-                    }
+    let mut progress = Progress::default();
+    while !progress.is_done(e) {
+        progress.step(e, clock);
+    }
+    progress.curve(e)
+}
+
+/// An experiment run in steps — the reference, then one setting per step — so that a widget
+/// can show the curve as it grows and a newer request can preempt the run between steps.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Progress {
+    reference: Option<Values>,
+    points: Vec<Point>,
+}
+
+impl Progress {
+    pub fn is_done(&self, e: &Experiment) -> bool {
+        self.reference.is_some() && self.points.len() >= e.settings.len()
+    }
+
+    /// Does the next step: computes the reference if it is missing, otherwise measures the next
+    /// setting. Does nothing once done.
+    pub fn step(&mut self, e: &Experiment, clock: &dyn Clock) {
+        let Some(reference) = &self.reference else {
+            self.reference = Some((e.compute_reference)());
+            return;
+        };
+        let Some(&setting) = e.settings.get(self.points.len()) else {
+            return;
+        };
+        // One untimed run first, so allocation and (in the browser) JIT tier-up of a setting do
+        // not land in its timing; then the fastest of a few batches, since noise (another
+        // process, a garbage collection) only ever adds time.
+        let mut values = (e.approximate)(setting);
+        let mut seconds = f64::INFINITY;
+        for _ in 0..BATCHES {
+            let start = clock.now_seconds();
+            let mut repeats = 0u32;
+            loop {
+                values = (e.approximate)(setting);
+                repeats += 1;
+                let elapsed = clock.now_seconds() - start;
+                if elapsed >= MIN_SECONDS_PER_BATCH || repeats >= MAX_REPEATS {
+                    break;
                 }
-                let mean = (clock.now_seconds() - start) / repeats as f64;
-                seconds = seconds.min(mean.max(0.0));
             }
-            Point {
-                setting,
-                seconds,
-                error: e.metric.error(&values, &reference),
-            }
-        })
-        .collect::<Vec<_>>();
-    let order = log_log_slope(points.iter().map(|p| (p.setting, p.error)));
-    Curve {
-        name: e.name.clone(),
-        knob: e.knob.clone(),
-        reference: e.reference.clone(),
-        metric: e.metric,
-        points,
-        order,
+            let mean = (clock.now_seconds() - start) / repeats as f64;
+            seconds = seconds.min(mean.max(0.0));
+        }
+        self.points.push(Point {
+            setting,
+            seconds,
+            error: e.metric.error(&values, reference),
+        });
+    }
+
+    /// The curve measured so far (all of it once done).
+    pub fn curve(&self, e: &Experiment) -> Curve {
+        Curve {
+            name: e.name.clone(),
+            knob: e.knob.clone(),
+            reference: e.reference.clone(),
+            metric: e.metric,
+            points: self.points.clone(),
+            order: log_log_slope(self.points.iter().map(|p| (p.setting, p.error))),
+        }
     }
 }
 

@@ -7,11 +7,13 @@
 //! references (and meshes) are built once, in `compute_reference`, so the timed part is the
 //! method's render alone.
 
+use super::compare::covered_differences;
 use super::{Experiment, Metric, Values};
 use crate::error::Error;
 use crate::geometry::Mesh;
-use crate::raster::scene::{render_mesh, MeshKind, Params};
-use crate::raster::Shading;
+use crate::image::Rows;
+use crate::raster::{Frame, Shading};
+use crate::scene::polygon::{MeshKind, PolygonScene as Params};
 use std::cell::RefCell;
 use std::collections::HashMap;
 use std::rc::Rc;
@@ -102,7 +104,7 @@ pub fn with_params(
             ))
         }
     }
-    let base = Params::from_json(&value.to_string())?;
+    let base: Params = crate::spec::from_value(&name(method, mesh), value)?;
     let mut settings = ladder(mesh).to_vec();
     if let Some(n) = base.tessellation {
         if !settings.contains(&n) {
@@ -113,8 +115,8 @@ pub fn with_params(
     Ok(experiment(&base, method, &settings))
 }
 
-/// The mesh of one setting and its reference intensities.
-type Cache = Rc<RefCell<HashMap<u32, (Mesh, Vec<f32>)>>>;
+/// The mesh of one setting and its reference frame.
+type Cache = Rc<RefCell<HashMap<u32, (Mesh, Frame)>>>;
 
 fn reference_of(base: &Params, n: u32, cache: &Cache) -> Option<()> {
     if cache.borrow().contains_key(&n) {
@@ -125,8 +127,10 @@ fn reference_of(base: &Params, n: u32, cache: &Cache) -> Option<()> {
         ..base.clone()
     };
     let mesh = p.build_mesh().ok()?;
-    let frame = render_mesh(&p, &mesh, Shading::Exact, SIDE, SIDE).ok()?;
-    cache.borrow_mut().insert(n, (mesh, frame.intensities));
+    let frame = p
+        .render_mesh(&mesh, Shading::Exact, SIDE, SIDE, Rows::all(SIDE))
+        .ok()?;
+    cache.borrow_mut().insert(n, (mesh, frame));
     Some(())
 }
 
@@ -146,7 +150,8 @@ pub fn experiment(base: &Params, method: Shading, ladder: &[u32]) -> Experiment 
             for &n in &ladder {
                 reference_of(&base, n, &cache);
             }
-            vec![0.0; (SIDE * SIDE) as usize]
+            // Each setting has its own reference: `approximate` returns the differences.
+            Vec::new()
         }
     };
     let approximate = {
@@ -162,13 +167,8 @@ pub fn experiment(base: &Params, method: Shading, ladder: &[u32]) -> Experiment 
                 tessellation: Some(n),
                 ..base.clone()
             };
-            match render_mesh(&p, mesh, method, SIDE, SIDE) {
-                Ok(frame) => frame
-                    .intensities
-                    .iter()
-                    .zip(reference)
-                    .map(|(a, r)| (a - r) as f64)
-                    .collect(),
+            match p.render_mesh(mesh, method, SIDE, SIDE, Rows::all(SIDE)) {
+                Ok(frame) => covered_differences(&frame, reference),
                 Err(_) => Vec::new(),
             }
         }
@@ -177,8 +177,8 @@ pub fn experiment(base: &Params, method: Shading, ladder: &[u32]) -> Experiment 
         name: name(method, base.mesh),
         knob: knob.into(),
         reference: format!(
-            "the same mesh shaded with the exact surface normal per pixel; RMSE over the whole \
-             {SIDE}×{SIDE} image (background pixels count as exact)"
+            "the same mesh shaded with the exact surface normal per pixel; RMSE over the pixels \
+             the mesh covers in a {SIDE}×{SIDE} image, every channel"
         ),
         metric: Metric::Rmse,
         settings,

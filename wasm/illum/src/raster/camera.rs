@@ -1,20 +1,26 @@
 //! The pinhole camera and its perspective projection onto the screen.
 
-use crate::error::{check_range, Error};
+use crate::error::Error;
+use crate::spec::{field, number, object, point, Kind};
 use glam::{DVec3, Mat4, Vec3};
 use serde::{Deserialize, Serialize};
+
+/// Largest accepted |coordinate| of the camera.
+pub const MAX_COORDINATE: f64 = 1e6;
+/// The smallest and largest accepted near-plane distance.
+pub const NEAR_RANGE: (f64, f64) = (1e-6, 1e3);
 
 /// A perspective camera. The view looks from `position` towards `look_at`, `up` tilts it, and
 /// `fov_deg` is the vertical field of view. Geometry closer than `near` (along the view
 /// direction) is clipped away.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct Camera {
-    pub position: [f32; 3],
-    pub look_at: [f32; 3],
-    pub up: [f32; 3],
-    pub fov_deg: f32,
-    pub near: f32,
+    pub position: [f64; 3],
+    pub look_at: [f64; 3],
+    pub up: [f64; 3],
+    pub fov_deg: f64,
+    pub near: f64,
 }
 
 impl Default for Camera {
@@ -42,21 +48,21 @@ pub struct Projection {
 }
 
 impl Camera {
-    /// Checks every field, naming the first one out of range: finite coordinates, `fov_deg` in
-    /// [1, 170], `near` in (0, 10³], and a view direction that is not zero.
-    pub fn validate(&self) -> Result<(), Error> {
-        for (name, v) in [
-            ("camera.position", self.position),
-            ("camera.look_at", self.look_at),
-            ("camera.up", self.up),
-        ] {
-            for (i, c) in v.iter().enumerate() {
-                check_range(&format!("{name}[{i}]"), *c as f64, -1e6, 1e6)?;
-            }
-        }
-        check_range("camera.fov_deg", self.fov_deg as f64, 1.0, 170.0)?;
-        check_range("camera.near", self.near as f64, 1e-6, 1e3)?;
-        if Vec3::from(self.position) == Vec3::from(self.look_at) {
+    /// The spec of the camera's JSON form: finite coordinates, `fov_deg` in [1, 170], `near` in
+    /// [10⁻⁶, 10³].
+    pub fn spec() -> Kind {
+        object(vec![
+            field("position", point(MAX_COORDINATE)),
+            field("look_at", point(MAX_COORDINATE)),
+            field("up", point(MAX_COORDINATE)),
+            field("fov_deg", number(1.0, 170.0)),
+            field("near", number(NEAR_RANGE.0, NEAR_RANGE.1)),
+        ])
+    }
+
+    /// The rule beyond the ranges: the camera must look somewhere (`look_at ≠ position`).
+    pub fn check(&self) -> Result<(), Error> {
+        if self.position == self.look_at {
             return Err(Error::param(
                 "camera.look_at",
                 "must differ from camera.position",
@@ -65,23 +71,31 @@ impl Camera {
         Ok(())
     }
 
+    /// Checks every field (the spec's ranges and [`Camera::check`]), naming the first one out of
+    /// range.
+    pub fn validate(&self) -> Result<(), Error> {
+        let value = serde_json::to_value(self).map_err(|e| Error::Invalid(e.to_string()))?;
+        Self::spec().check("camera", &value)?;
+        self.check()
+    }
+
     /// The view matrix and projection for a `width × height` screen. Degenerate cameras still
     /// give a usable view: when `look_at = position` the camera looks along −y; when `up` is zero
     /// or parallel to the view direction another axis (z, then y) is used as up; `fov_deg` is
     /// clamped to [1, 170] and `near` to at least 10⁻⁶.
     pub fn projection(&self, width: u32, height: u32) -> Projection {
-        let eye = DVec3::from(self.position.map(f64::from));
-        let target = DVec3::from(self.look_at.map(f64::from));
+        let eye = DVec3::from(self.position);
+        let target = DVec3::from(self.look_at);
         let forward = (target - eye).try_normalize().unwrap_or(DVec3::NEG_Y);
-        let up = [DVec3::from(self.up.map(f64::from)), DVec3::Z, DVec3::Y]
+        let up = [DVec3::from(self.up), DVec3::Z, DVec3::Y]
             .into_iter()
             .find(|u| u.cross(forward).length() > 1e-9 * u.length())
             .unwrap_or(DVec3::X);
         let view = glam::DMat4::look_to_rh(eye, forward, up).as_mat4();
-        let fov = (self.fov_deg.clamp(1.0, 170.0) as f64).to_radians();
+        let fov = self.fov_deg.clamp(1.0, 170.0).to_radians();
         Projection {
             view,
-            near: self.near.max(1e-6),
+            near: self.near.max(NEAR_RANGE.0) as f32,
             focal: (1.0 / (fov / 2.0).tan()) as f32,
             width,
             height,
@@ -90,7 +104,7 @@ impl Camera {
 
     /// The camera position as a vector.
     pub fn eye(&self) -> Vec3 {
-        Vec3::from(self.position)
+        DVec3::from(self.position).as_vec3()
     }
 }
 

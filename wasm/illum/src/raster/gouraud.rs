@@ -35,7 +35,7 @@ pub const MAX_PIXELS: u64 = 1 << 24;
 pub const UNIT_ROUNDOFF: f64 = f64::EPSILON / 2.0;
 
 /// A vertex of the screen triangle with its intensity `I_i`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 pub struct Vertex {
     pub x: f64,
     pub y: f64,
@@ -43,7 +43,7 @@ pub struct Vertex {
 }
 
 /// Direct evaluation (slide 26) or the incremental form (slide 27).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, ts_rs::TS)]
 #[serde(rename_all = "snake_case")]
 pub enum Evaluation {
     #[default]
@@ -52,7 +52,7 @@ pub enum Evaluation {
 }
 
 /// One shaded pixel.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 pub struct Pixel {
     pub x: u32,
     pub y: u32,
@@ -62,7 +62,7 @@ pub struct Pixel {
 /// The terms of `I_4` (or `I_5`) on one scanline: the crossed edge, its endpoints' `y` and `I`
 /// in the slide's names (1 = the upper endpoint, 2 = the lower one), the two weights, the
 /// crossing `x`, and the value used.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 pub struct EdgeTerms {
     /// Vertex indices (into [`Trace::vertices`]) of endpoints 1 and 2.
     pub edge: [usize; 2],
@@ -88,7 +88,7 @@ pub struct EdgeTerms {
 }
 
 /// One pixel of a scanline with the terms of `I_p`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 pub struct PixelTerms {
     pub x: u32,
     /// The pixel centre `x_p = x + ½`.
@@ -104,7 +104,7 @@ pub struct PixelTerms {
 }
 
 /// One scanline of the trace.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 pub struct ScanlineTerms {
     pub row: u32,
     /// The scanline's centre `y_s = row + ½` (the slide's `y_4 = y_5`).
@@ -122,7 +122,7 @@ pub struct ScanlineTerms {
 /// Everything the rasterizer computed for one triangle, in order: the vertex intensities, then
 /// scanline by scanline the edge crossings with I4 and I5, then each pixel's I_p. A stepper
 /// replays this record; it never recomputes it.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 pub struct Trace {
     pub evaluation: Evaluation,
     pub vertices: [Vertex; 3],
@@ -130,7 +130,7 @@ pub struct Trace {
 }
 
 /// The result of [`rasterize`].
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 pub struct Gouraud {
     /// Covered pixels in scanline order (top to bottom, left to right).
     pub pixels: Vec<Pixel>,

@@ -12,13 +12,10 @@
 pub mod camera;
 pub mod clip;
 pub mod gouraud;
-pub mod model;
 pub mod phong;
 pub mod profile;
 pub mod renderer;
 pub mod scanline;
-pub mod scene;
 
 pub use camera::{Camera, Projection};
-pub use model::{Illumination, Light, Material};
-pub use renderer::{render, Frame, Options, Renderer, Shading, Stats};
+pub use renderer::{render, render_meshes, Frame, Options, Renderer, Shading, Stats};

@@ -5,15 +5,17 @@
 //! and the intensity the model gives with it.
 
 use super::gouraud;
-use super::model::Illumination;
 use super::scanline::{for_each_span, Crossing, Span};
 use crate::error::Error;
-use glam::{DVec2, DVec3, Vec3};
+use crate::scene::polygon::Illumination;
+use crate::scene::{plan, Object};
+use crate::shading::luminance;
+use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
 /// A vertex of the screen triangle with its normal `N_i` (any length; it is interpolated as
 /// given, as the slide does, and only the pixel normals are renormalised).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 pub struct NormalVertex {
     pub x: f64,
     pub y: f64,
@@ -21,7 +23,7 @@ pub struct NormalVertex {
 }
 
 /// One pixel: the interpolated normal, its length, the renormalised normal and the intensity.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 pub struct NormalPixel {
     pub x: u32,
     pub xp: f64,
@@ -31,12 +33,13 @@ pub struct NormalPixel {
     pub length: f64,
     /// `N/|N|` (zero when `N` is zero: opposite normals that cancel).
     pub unit: [f64; 3],
-    /// The model with `unit` (ambient only where `unit` is zero).
+    /// The model with `unit` (ambient only where `unit` is zero); for a coloured illumination
+    /// its luminance.
     pub i: f64,
 }
 
 /// One scanline: the edge normals `N_4`, `N_5` at the crossings and the pixels.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 pub struct NormalScanline {
     pub row: u32,
     pub ys: f64,
@@ -57,7 +60,7 @@ fn along_edge(tri: &[NormalVertex; 3], c: &Crossing) -> DVec3 {
 /// Interpolates the vertex normals over the triangle scanline by scanline under the top-left
 /// rule (the same pixels as [`gouraud::rasterize`]) and shades each pixel with `model`, seen
 /// from far along +z (the screen's viewer) at surface point 0, which is exact for directional
-/// lights.
+/// lights. The model is evaluated in f64.
 ///
 /// Degenerate input: a zero-area triangle gives no scanlines; normals that cancel give a zero
 /// `unit` and the ambient intensity; the coordinate and screen limits and errors are those of
@@ -79,8 +82,13 @@ pub fn rasterize_normals(
             crate::error::check_range(&format!("tri[{k}].n[{j}]"), *c, -1e6, 1e6)?;
         }
     }
-    model.validate()?;
-    let eye = Vec3::new(0.0, 0.0, 1e6);
+    crate::spec::Kind::check(&Illumination::spec(), "illumination", &to_value(model)?)?;
+    // The model and its plan for the illumination's material, on a stand-in object.
+    let scene = model.scene(crate::raster::Camera::default(), vec![stand_in()]);
+    let plan = plan(&scene);
+    let lighting = plan.lighting::<DVec3>(&scene);
+    let material = scene.material_of(0).coefficients::<DVec3>();
+    let eye = DVec3::new(0.0, 0.0, 1e6);
     let points = tri.map(|v| DVec2::new(v.x, v.y));
     let mut out = Vec::new();
     for_each_span(&points, width, height, |s: &Span| {
@@ -103,7 +111,7 @@ pub fn rasterize_normals(
                     n: n.into(),
                     length: n.length(),
                     unit: unit.into(),
-                    i: model.intensity(Vec3::ZERO, unit.as_vec3(), eye) as f64,
+                    i: luminance(lighting.shade(&material, DVec3::ZERO, unit, eye).to_array()),
                 }
             })
             .collect();
@@ -120,6 +128,21 @@ pub fn rasterize_normals(
         });
     });
     Ok(out)
+}
+
+fn to_value(m: &Illumination) -> Result<serde_json::Value, Error> {
+    serde_json::to_value(m).map_err(|e| Error::Invalid(e.to_string()))
+}
+
+/// The object the trace's material is attached to (its geometry plays no part).
+fn stand_in() -> Object {
+    Object::Sphere {
+        center: [0.0; 3],
+        radius: 1.0,
+        material: crate::scene::object::DEFAULT_MATERIAL.into(),
+        tessellation: 3,
+        normals: Default::default(),
+    }
 }
 
 #[cfg(test)]
@@ -163,7 +186,7 @@ mod tests {
         let t = tri([[0.0, 0.0, 1.0], [0.0, 0.0, -1.0], [0.0, 0.0, 0.0]]);
         let model = Illumination::default();
         let lines = rasterize_normals(&t, 24, 20, &model).unwrap();
-        let ambient = (model.material.ka * model.ia) as f64;
+        let ambient = model.material.ka.0[0] * model.ia.0[0];
         for p in lines.iter().flat_map(|s| &s.pixels) {
             assert!(p.i.is_finite());
             if p.length == 0.0 {

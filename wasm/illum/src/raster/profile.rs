@@ -12,6 +12,7 @@
 
 use super::renderer::Frame;
 use crate::error::{check_range, Error};
+use crate::shading::luminance;
 use serde::{Deserialize, Serialize};
 
 /// Default threshold for [`Kink`] detection, in intensity per pixel²: a slope that changes by less
@@ -21,7 +22,7 @@ use serde::{Deserialize, Serialize};
 pub const DEFAULT_MIN_JUMP: f64 = 1e-4;
 
 /// A place where the slope of the profile jumps.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 pub struct Kink {
     /// Screen x of the kink (pixel-centre coordinates: column `k` is at `k + ½`).
     pub x: f64,
@@ -30,7 +31,7 @@ pub struct Kink {
 }
 
 /// The profile of one scanline.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 pub struct Profile {
     pub row: u32,
     pub width: u32,
@@ -70,30 +71,31 @@ pub struct Profile {
 /// Errors: `row` outside the frame, a negative or non-finite `min_jump`, or a frame whose buffers
 /// do not match its size. Non-finite intensities count as uncovered.
 pub fn scanline(frame: &Frame, row: u32, min_jump: f64) -> Result<Profile, Error> {
-    let (w, h) = (frame.width as usize, frame.height as usize);
+    let (w, h) = (frame.width as usize, frame.rows.len() as usize);
     if frame.intensities.len() != w * h || frame.covered.len() != w * h {
         return Err(Error::Invalid(format!(
             "frame: {}×{} pixels but {} intensities and {} coverage flags",
             frame.width,
-            frame.height,
+            frame.rows.len(),
             frame.intensities.len(),
             frame.covered.len()
         )));
     }
-    if row >= frame.height {
+    if row < frame.rows.begin || row >= frame.rows.end {
         return Err(Error::param(
             "row",
             format!(
-                "must be an integer in [0, {}], got {row}",
-                frame.height.max(1) - 1
+                "must be an integer in [{}, {}], got {row}",
+                frame.rows.begin,
+                frame.rows.end.max(1) - 1
             ),
         ));
     }
     check_range("min_jump", min_jump, 0.0, f64::MAX)?;
-    let start = row as usize * w;
+    let start = (row - frame.rows.begin) as usize * w;
     let intensity: Vec<Option<f64>> = (start..start + w)
         .map(|k| {
-            let v = frame.intensities[k] as f64;
+            let v = luminance(frame.intensities[k].as_dvec3().to_array());
             (frame.covered[k] && v.is_finite()).then_some(v)
         })
         .collect();
@@ -203,20 +205,22 @@ mod tests {
     /// A frame whose row 1 holds `f(x + ½)` where `covered(x)`, rows 0 and 2 empty.
     fn frame_with_row(width: u32, f: impl Fn(f64) -> f64, covered: impl Fn(u32) -> bool) -> Frame {
         let w = width as usize;
-        let mut intensities = vec![0.0f32; 3 * w];
+        let mut intensities = vec![glam::Vec3::ZERO; 3 * w];
         let mut cov = vec![false; 3 * w];
         for x in 0..width {
             if covered(x) {
-                intensities[w + x as usize] = f(x as f64 + 0.5) as f32;
+                intensities[w + x as usize] = glam::Vec3::splat(f(x as f64 + 0.5) as f32);
                 cov[w + x as usize] = true;
             }
         }
         Frame {
             width,
             height: 3,
+            rows: crate::image::Rows::all(3),
             intensities,
             covered: cov,
             stats: Stats::default(),
+            skipped: Vec::new(),
         }
     }
 
@@ -311,8 +315,8 @@ mod tests {
     /// and every clear kink must lie on a projected edge.
     #[test]
     fn gouraud_kinks_sit_on_the_projected_polygon_edges() {
-        use crate::raster::scene::{render_scene, MeshKind, Params};
         use crate::raster::Shading;
+        use crate::scene::polygon::{MeshKind, PolygonScene as Params};
         use glam::Vec3;
         let (w, h, n) = (240u32, 240u32, 8u32);
         let mut p = Params {
@@ -321,14 +325,14 @@ mod tests {
             shading: Shading::Gouraud,
             ..Params::default()
         };
-        p.illumination.material.ks = 0.0;
+        p.illumination.material.ks = crate::shading::Rgb::grey(0.0);
         // Light from the camera's side: every visible face is lit, so the terminator (where
         // max(0, N·L) bends the exact profile too) is out of sight.
-        p.illumination.lights = vec![crate::raster::Light::Directional {
+        p.illumination.lights = vec![crate::light::Light::Directional {
             direction: [0.05, -1.0, 0.35],
-            intensity: 1.0,
+            intensity: crate::shading::Rgb::grey(1.0),
         }];
-        let frame = render_scene(&p, w, h).unwrap();
+        let frame = p.render(w, h).unwrap();
         let proj = p.camera.projection(w, h);
         let eye = p.camera.eye();
         let mesh = p.build_mesh().unwrap();
@@ -389,7 +393,7 @@ mod tests {
         }
         // The exact-normal reference of the same cylinder is smooth: no kink is reported.
         p.shading = Shading::Exact;
-        let smooth = scanline(&render_scene(&p, w, h).unwrap(), row, DEFAULT_MIN_JUMP).unwrap();
+        let smooth = scanline(&p.render(w, h).unwrap(), row, DEFAULT_MIN_JUMP).unwrap();
         assert!(smooth.kinks.is_empty(), "{:?}", smooth.kinks);
     }
 
@@ -416,7 +420,7 @@ mod tests {
         assert!(scanline(&broken, 1, DEFAULT_MIN_JUMP).is_err());
         // A non-finite intensity is treated as background.
         let mut nan = f.clone();
-        nan.intensities[8 + 4] = f32::NAN;
+        nan.intensities[8 + 4] = glam::Vec3::splat(f32::NAN);
         let p = scanline(&nan, 1, DEFAULT_MIN_JUMP).unwrap();
         assert_eq!(p.spans, vec![[0, 4], [5, 8]]);
     }

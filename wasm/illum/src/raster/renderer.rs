@@ -3,20 +3,20 @@
 
 use super::camera::{Camera, Projection};
 use super::clip::{clip_near, ClipVertex};
-use super::model::Illumination;
-use super::scanline::{for_each_span, Span};
+use super::scanline::{for_each_span_in_rows, Span};
 use crate::error::Error;
 use crate::geometry::{face_normal, Mesh};
-use crate::image::RgbaImage;
+use crate::image::{check_size, RgbaImage, Rows};
+use crate::scene::{plan, Scene, Skipped};
+use crate::shading::{Coefficients, Lighting};
 use glam::{DVec2, Vec2, Vec3};
 use serde::{Deserialize, Serialize};
 
-use crate::image::check_size;
 /// Largest accepted image side (the same limit as every built-in scene's).
 pub use crate::image::MAX_SIDE;
 
 /// How a polygon gets its intensities.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, Default, ts_rs::TS)]
 #[serde(rename_all = "snake_case")]
 pub enum Shading {
     /// One intensity per polygon (slide 22): the model at the centroid with the face normal.
@@ -67,7 +67,7 @@ impl Shading {
 }
 
 /// Switches of one draw call.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct Options {
     /// Skip triangles whose front faces away from the camera. When off they are drawn with their
@@ -83,8 +83,9 @@ impl Default for Options {
     }
 }
 
-/// The work one draw did, by kind.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+/// The work one draw did, by kind. Every field is a count that adds up over the bands of a
+/// frame: per-triangle and per-vertex work is counted by the band that holds the first row.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, ts_rs::TS)]
 pub struct Stats {
     pub triangles: u64,
     /// Zero-area triangles (in view space), skipped.
@@ -104,13 +105,15 @@ pub struct Stats {
     pub pixel_shadings: u64,
 }
 
-/// A frame buffer of intensities with its z-buffer, kept between frames so that an interactive
-/// widget does not reallocate. The depth buffer stores `1/(−z_view)` (0 = empty, larger = nearer).
+/// A frame buffer of RGB intensities with its z-buffer for one band of rows of a `width ×
+/// height` screen, kept between frames so that an interactive widget does not reallocate. The
+/// depth buffer stores `1/(−z_view)` (0 = empty, larger = nearer).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Renderer {
     width: u32,
     height: u32,
-    intensity: Vec<f32>,
+    rows: Rows,
+    intensity: Vec<Vec3>,
     depth: Vec<f32>,
 }
 
@@ -148,7 +151,8 @@ fn check_mesh(mesh: &Mesh) -> Result<(), Error> {
 /// Everything a per-triangle rasterization needs besides the buffers.
 struct Target<'a> {
     proj: &'a Projection,
-    intensity: &'a mut [f32],
+    rows: Rows,
+    intensity: &'a mut [Vec3],
     depth: &'a mut [f32],
     stats: &'a mut Stats,
 }
@@ -159,15 +163,16 @@ impl Target<'_> {
     fn fill<const N: usize>(
         &mut self,
         tri: [ClipVertex<N>; 3],
-        shade: &mut impl FnMut(&[f32; N]) -> f32,
+        shade: &mut impl FnMut(&[f32; N]) -> Vec3,
     ) {
+        let first = self.rows.is_first() as u64;
         let (n, poly) = clip_near(&tri, self.proj.near);
         if n == 0 {
-            self.stats.behind_near += 1;
+            self.stats.behind_near += first;
             return;
         }
         if tri.iter().any(|v| v.view.z > -self.proj.near) {
-            self.stats.near_clipped += 1;
+            self.stats.near_clipped += first;
         }
         let mut screen = [(DVec2::ZERO, [0f32; N]); 4];
         for (s, v) in screen.iter_mut().zip(&poly[..n]) {
@@ -184,13 +189,14 @@ impl Target<'_> {
     fn fill_screen<const N: usize>(
         &mut self,
         tri: [(DVec2, [f32; N]); 3],
-        shade: &mut impl FnMut(&[f32; N]) -> f32,
+        shade: &mut impl FnMut(&[f32; N]) -> Vec3,
     ) {
         let points = tri.map(|t| t.0);
         let attrs = tri.map(|t| t.1);
         let width = self.proj.width as usize;
+        let band = self.rows;
         let (intensity, depth, stats) = (&mut *self.intensity, &mut *self.depth, &mut *self.stats);
-        for_each_span(&points, self.proj.width, self.proj.height, |s: &Span| {
+        for_each_span_in_rows(&points, self.proj.width, band.range(), |s: &Span| {
             if s.x_begin == s.x_end {
                 return;
             }
@@ -215,7 +221,7 @@ impl Target<'_> {
                 d[k] = (a5[k] - a4[k]) * inv;
                 a[k] = a4[k] + d[k] * offset;
             }
-            let row = s.row as usize * width;
+            let row = (s.row - band.begin) as usize * width;
             for x in s.x_begin as usize..s.x_end as usize {
                 stats.fragments += 1;
                 let idx = row + x;
@@ -234,87 +240,98 @@ impl Target<'_> {
 }
 
 impl Renderer {
-    /// A cleared `width × height` buffer (each side 1 ..= 4096).
-    pub fn new(width: u32, height: u32) -> Result<Renderer, Error> {
+    /// A cleared buffer for the band `rows` of a `width × height` screen (each side
+    /// 1 ..= 4096).
+    pub fn new(width: u32, height: u32, rows: Rows) -> Result<Renderer, Error> {
         check_size(width, height)?;
-        let n = width as usize * height as usize;
+        rows.check(height)?;
+        let n = width as usize * rows.len() as usize;
         Ok(Renderer {
             width,
             height,
-            intensity: vec![0.0; n],
+            rows,
+            intensity: vec![Vec3::ZERO; n],
             depth: vec![0.0; n],
         })
     }
 
-    /// The buffer's width in pixels.
+    /// The screen's width in pixels.
     pub fn width(&self) -> u32 {
         self.width
     }
 
-    /// The buffer's height in pixels.
+    /// The screen's height in pixels (the buffer holds the band [`Renderer::rows`] of it).
     pub fn height(&self) -> u32 {
         self.height
     }
 
+    pub fn rows(&self) -> Rows {
+        self.rows
+    }
+
     /// Clears intensities to 0 and the z-buffer to "nothing drawn".
     pub fn clear(&mut self) {
-        self.intensity.fill(0.0);
+        self.intensity.fill(Vec3::ZERO);
         self.depth.fill(0.0);
     }
 
-    /// The intensities, row-major, top row first; 0 where nothing was drawn.
-    pub fn intensities(&self) -> &[f32] {
+    /// The band's RGB intensities, row-major, top row first; 0 where nothing was drawn.
+    pub fn intensities(&self) -> &[Vec3] {
         &self.intensity
     }
 
-    /// Whether pixel `index` (row-major) was drawn since the last clear.
+    /// Whether pixel `index` (row-major within the band) was drawn since the last clear.
     pub fn is_covered(&self, index: usize) -> bool {
         self.depth.get(index).is_some_and(|&d| d > 0.0)
     }
 
-    /// The intensities as grey pixels (clamped to [0, 1]).
+    /// The band's intensities as pixels (clamped to [0, 1]).
     pub fn to_image(&self) -> RgbaImage {
-        grey_image(self.width, self.height, &self.intensity)
+        rgb_image(self.width, self.rows.len(), &self.intensity)
     }
 
-    /// Draws `mesh` into the buffers (call [`Renderer::clear`] first for a new frame).
+    /// Draws `mesh` with the material `material` into the buffers (call [`Renderer::clear`]
+    /// first for a new frame).
     ///
     /// Degenerate input: zero-area triangles are skipped, triangles behind the camera are clipped
     /// at the near plane, vertices far off screen cost nothing beyond their triangle's on-screen
     /// rows; a zero vertex normal (or an interpolated normal that cancels to zero) is replaced by
     /// the face normal. An inconsistent mesh (lengths that disagree, an index out of range, a
-    /// non-finite position) or an invalid camera or model is an [`Error`] and draws nothing.
+    /// non-finite position) or an invalid camera is an [`Error`] and draws nothing.
     pub fn draw(
         &mut self,
         mesh: &Mesh,
+        material: &Coefficients<Vec3>,
         camera: &Camera,
-        model: &Illumination,
+        lighting: &Lighting<Vec3>,
         shading: Shading,
         options: &Options,
     ) -> Result<Stats, Error> {
         check_mesh(mesh)?;
         camera.validate()?;
-        model.validate()?;
         let proj = camera.projection(self.width, self.height);
         let eye = camera.eye();
+        let first = self.rows.is_first() as u64;
         let view: Vec<Vec3> = mesh.positions.iter().map(|&p| proj.to_view(p)).collect();
         let mut stats = Stats {
-            triangles: mesh.triangles.len() as u64,
+            triangles: mesh.triangles.len() as u64 * first,
             ..Stats::default()
         };
+        let shade = |p: Vec3, n: Vec3| lighting.shade(material, p, n, eye);
         // Gouraud applies the model once per vertex (slide 24), before any triangle is drawn.
-        let vertex_intensity: Vec<f32> = if shading == Shading::Gouraud {
-            stats.vertex_shadings = mesh.positions.len() as u64;
+        let vertex_intensity: Vec<Vec3> = if shading == Shading::Gouraud {
+            stats.vertex_shadings = mesh.positions.len() as u64 * first;
             mesh.positions
                 .iter()
                 .zip(&mesh.normals)
-                .map(|(&p, &n)| model.intensity(p, n, eye))
+                .map(|(&p, &n)| shade(p, n))
                 .collect()
         } else {
             Vec::new()
         };
         let mut target = Target {
             proj: &proj,
+            rows: self.rows,
             intensity: &mut self.intensity,
             depth: &mut self.depth,
             stats: &mut stats,
@@ -325,13 +342,13 @@ impl Renderer {
             let [va, vb, vc] = idx.map(|i| view[i]);
             let n_view = (vb - va).cross(vc - va);
             if n_view == Vec3::ZERO || !n_view.is_finite() {
-                target.stats.degenerate += 1;
+                target.stats.degenerate += first;
                 continue;
             }
             // The camera sits at the view-space origin: the front faces it when the normal
             // points back towards it.
             if options.cull_back_faces && n_view.dot(va) >= 0.0 {
-                target.stats.back_facing_culled += 1;
+                target.stats.back_facing_culled += first;
                 continue;
             }
             let [pa, pb, pc] = idx.map(|i| mesh.positions[i]);
@@ -346,9 +363,9 @@ impl Renderer {
             };
             match shading {
                 Shading::Flat => {
-                    target.stats.polygon_shadings += 1;
+                    target.stats.polygon_shadings += first;
                     let centroid = (pa + pb + pc) / 3.0;
-                    let i_flat = model.intensity(centroid, n_face, eye);
+                    let i_flat = shade(centroid, n_face);
                     let v = idx.map(|i| ClipVertex {
                         view: view[i],
                         attr: [0.0],
@@ -356,11 +373,14 @@ impl Renderer {
                     target.fill(v, &mut |_: &[f32; 1]| i_flat);
                 }
                 Shading::Gouraud => {
-                    let v = idx.map(|i| ClipVertex {
-                        view: view[i],
-                        attr: [0.0, vertex_intensity[i]],
+                    let v = idx.map(|i| {
+                        let c = vertex_intensity[i];
+                        ClipVertex {
+                            view: view[i],
+                            attr: [0.0, c.x, c.y, c.z],
+                        }
                     });
-                    target.fill(v, &mut |a: &[f32; 2]| a[1]);
+                    target.fill(v, &mut |a: &[f32; 4]| Vec3::new(a[1], a[2], a[3]));
                 }
                 Shading::Phong => {
                     let v = idx.map(|i| {
@@ -379,7 +399,7 @@ impl Renderer {
                         } else {
                             n_face
                         };
-                        model.intensity(Vec3::new(a[1], a[2], a[3]), n, eye)
+                        shade(Vec3::new(a[1], a[2], a[3]), n)
                     });
                 }
                 Shading::Exact => {
@@ -397,7 +417,7 @@ impl Renderer {
                             .surface
                             .normal(part, Vec2::new(a[4], a[5]))
                             .unwrap_or(n_face);
-                        model.intensity(Vec3::new(a[1], a[2], a[3]), n, eye)
+                        shade(Vec3::new(a[1], a[2], a[3]), n)
                     });
                 }
             }
@@ -407,38 +427,58 @@ impl Renderer {
     }
 }
 
-/// Row-major intensities as grey pixels (clamped to [0, 1]); missing values stay black.
-pub fn grey_image(width: u32, height: u32, values: &[f32]) -> RgbaImage {
+impl std::ops::AddAssign for Stats {
+    fn add_assign(&mut self, o: Stats) {
+        self.triangles += o.triangles;
+        self.degenerate += o.degenerate;
+        self.back_facing_culled += o.back_facing_culled;
+        self.behind_near += o.behind_near;
+        self.near_clipped += o.near_clipped;
+        self.fragments += o.fragments;
+        self.depth_rejected += o.depth_rejected;
+        self.polygon_shadings += o.polygon_shadings;
+        self.vertex_shadings += o.vertex_shadings;
+        self.pixel_shadings += o.pixel_shadings;
+    }
+}
+
+/// Row-major RGB intensities as pixels (each channel clamped to [0, 1]); missing values stay
+/// black.
+pub fn rgb_image(width: u32, height: u32, values: &[Vec3]) -> RgbaImage {
     let mut img = RgbaImage::new(width, height);
     for (k, &v) in values
         .iter()
         .take(width as usize * height as usize)
         .enumerate()
     {
-        img.set_grey(k as u32 % width, k as u32 / width, v);
+        img.set_rgb(k as u32 % width, k as u32 / width, v.to_array());
     }
     img
 }
 
-/// One frame, rendered from scratch: intensities, coverage and stats.
+/// One rendered frame (or one band of rows of it): RGB intensities, coverage, the work done and
+/// the passes the scene's plan left out.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Frame {
     pub width: u32,
     pub height: u32,
-    /// Row-major intensities, 0 where nothing was drawn.
-    pub intensities: Vec<f32>,
+    /// The rows of the screen this frame holds (all of them unless a band was asked for).
+    pub rows: Rows,
+    /// Row-major RGB intensities of the rows, 0 where nothing was drawn.
+    pub intensities: Vec<Vec3>,
     /// Row-major: whether a triangle covered the pixel.
     pub covered: Vec<bool>,
     pub stats: Stats,
+    pub skipped: Vec<Skipped>,
 }
 
 impl Frame {
-    /// The intensities as grey pixels (clamped to [0, 1]).
+    /// The intensities as pixels (clamped to [0, 1]).
     pub fn to_image(&self) -> RgbaImage {
-        grey_image(self.width, self.height, &self.intensities)
+        rgb_image(self.width, self.rows.len(), &self.intensities)
     }
 
-    /// The largest intensity over the covered pixels: the brightest point of the highlight as
+    /// The largest channel over the covered pixels: the brightest point of the highlight as
     /// the method renders it. Gouraud shading can never exceed its brightest vertex, which is
     /// how a highlight between vertices gets lost (slide 28). 0 when no pixel is covered; a
     /// non-finite intensity is skipped.
@@ -447,27 +487,71 @@ impl Frame {
             .iter()
             .zip(&self.covered)
             .filter(|(i, &c)| c && i.is_finite())
-            .fold(0.0f32, |m, (&i, _)| m.max(i))
+            .fold(0.0f32, |m, (&i, _)| m.max(i.max_element()))
     }
 }
 
-/// Renders `mesh` into a fresh `width × height` frame (see [`Renderer::draw`]).
+/// Renders the objects of `scene`, each object `k` from its tessellation `meshes[k]` (kept by the
+/// caller between frames; see [`crate::scene::Object::tessellate`]), into the band `rows` of a
+/// `width × height` screen, obeying the scene's plan.
+#[allow(clippy::too_many_arguments)]
+pub fn render_meshes(
+    scene: &Scene,
+    meshes: &[&Mesh],
+    shading: Shading,
+    options: &Options,
+    width: u32,
+    height: u32,
+    rows: Rows,
+) -> Result<Frame, Error> {
+    if meshes.len() != scene.objects.len() {
+        return Err(Error::Invalid(format!(
+            "{} meshes for {} objects",
+            meshes.len(),
+            scene.objects.len()
+        )));
+    }
+    let plan = plan(scene);
+    let lighting = plan.lighting::<Vec3>(scene);
+    let mut r = Renderer::new(width, height, rows)?;
+    let mut stats = Stats::default();
+    for (k, mesh) in meshes.iter().enumerate() {
+        let material = scene.material_of(k).coefficients::<Vec3>();
+        stats += r.draw(mesh, &material, &scene.camera, &lighting, shading, options)?;
+    }
+    Ok(Frame {
+        width,
+        height,
+        rows,
+        covered: (0..r.depth.len()).map(|k| r.is_covered(k)).collect(),
+        intensities: r.intensity,
+        stats,
+        skipped: plan.skipped,
+    })
+}
+
+/// [`render_meshes`] with every object tessellated afresh (for one-off renders; interactive
+/// callers keep the meshes).
 pub fn render(
-    mesh: &Mesh,
-    camera: &Camera,
-    model: &Illumination,
+    scene: &Scene,
     shading: Shading,
     options: &Options,
     width: u32,
     height: u32,
 ) -> Result<Frame, Error> {
-    let mut r = Renderer::new(width, height)?;
-    let stats = r.draw(mesh, camera, model, shading, options)?;
-    Ok(Frame {
+    let meshes = scene
+        .objects
+        .iter()
+        .map(|o| o.tessellate())
+        .collect::<Result<Vec<_>, _>>()?;
+    let refs: Vec<&Mesh> = meshes.iter().collect();
+    render_meshes(
+        scene,
+        &refs,
+        shading,
+        options,
         width,
         height,
-        covered: (0..r.depth.len()).map(|k| r.is_covered(k)).collect(),
-        intensities: r.intensity,
-        stats,
-    })
+        Rows::all(height),
+    )
 }

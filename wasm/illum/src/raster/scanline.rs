@@ -105,8 +105,21 @@ pub fn signed_area2(v: &[DVec2; 3]) -> f64 {
 /// including all three on one row), a triangle with a non-finite coordinate, or an empty screen.
 /// Either winding is accepted. Vertices far outside the screen (±10⁷ and beyond) are fine: only
 /// the rows and columns on the screen are visited, so the cost is bounded by the screen size.
-pub fn for_each_span(v: &[DVec2; 3], width: u32, height: u32, mut f: impl FnMut(&Span)) {
-    if width == 0 || height == 0 || !v.iter().all(|p| p.is_finite()) {
+pub fn for_each_span(v: &[DVec2; 3], width: u32, height: u32, f: impl FnMut(&Span)) {
+    for_each_span_in_rows(v, width, 0..height, f)
+}
+
+/// [`for_each_span`] restricted to the screen rows `rows` (a band of the screen, so that several
+/// workers can share one frame): the spans are exactly those of the full screen that fall into
+/// the band, computed the same way, so a frame assembled from bands is the frame.
+pub fn for_each_span_in_rows(
+    v: &[DVec2; 3],
+    width: u32,
+    rows: std::ops::Range<u32>,
+    mut f: impl FnMut(&Span),
+) {
+    let height = rows.end;
+    if width == 0 || rows.is_empty() || !v.iter().all(|p| p.is_finite()) {
         return;
     }
     // Sort by y: s[0] is the top vertex, s[2] the bottom one.
@@ -120,7 +133,7 @@ pub fn for_each_span(v: &[DVec2; 3], width: u32, height: u32, mut f: impl FnMut(
     // With the vertices sorted top to bottom, a positive area puts the middle vertex to the
     // right of the long edge s0–s2, which is then the left boundary of every row.
     let long_is_left = area2 > 0.0;
-    let first = first_centre_at_or_after(y0, height);
+    let first = first_centre_at_or_after(y0, height).max(rows.start);
     let last = first_centre_at_or_after(y2, height);
     for row in first..last {
         let ys = row as f64 + 0.5;

@@ -4,11 +4,16 @@
 //! The sphere is analytic: at image-plane point (u, v) inside the unit disc the normal is
 //! `N = (u, v, √(1 − u² − v²))`, so no tessellation error enters and supersampling is the only
 //! approximation — which makes it the first experiment of the error-against-run-time harness.
+//! Its parameters are a preset of the scene description ([`LambertSphere::scene`]); the model
+//! and the plan are the common ones, evaluated in f64.
 
-use crate::error::{check_range, Error};
-use crate::image::{check_size, RgbaImage};
-use crate::scene::Skipped;
-use crate::shading::{ambient, lambert_cos};
+use super::{plan, Object, Scene, Skipped};
+use crate::error::Error;
+use crate::image::{check_size, RgbaImage, Rows};
+use crate::light::Light;
+use crate::raster::Camera;
+use crate::shading::{Material, Rgb, Specular};
+use crate::spec::{direction, field, integer, number, object, Kind, Params};
 use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
@@ -20,9 +25,9 @@ pub const MAX_SAMPLES_PER_AXIS: u32 = 256;
 pub const RADIUS_FRACTION: f64 = 0.45;
 
 /// The widget's state: every field has a default, so `{}` is a valid parameter object.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 #[serde(default, deny_unknown_fields)]
-pub struct Params {
+pub struct LambertSphere {
     /// Ambient reflection coefficient k_a ∈ [0, 1].
     pub ka: f64,
     /// Ambient intensity I_a ∈ [0, 4].
@@ -37,9 +42,9 @@ pub struct Params {
     pub samples: u32,
 }
 
-impl Default for Params {
+impl Default for LambertSphere {
     fn default() -> Self {
-        Params {
+        LambertSphere {
             ka: 0.1,
             ia: 1.0,
             kd: 0.8,
@@ -50,103 +55,134 @@ impl Default for Params {
     }
 }
 
-impl Params {
-    /// Checks every field and names the first one out of range.
-    pub fn validate(&self) -> Result<(), Error> {
-        check_range("ka", self.ka, 0.0, 1.0)?;
-        check_range("ia", self.ia, 0.0, MAX_INTENSITY)?;
-        check_range("kd", self.kd, 0.0, 1.0)?;
-        check_range("il", self.il, 0.0, MAX_INTENSITY)?;
-        for (i, c) in self.light.iter().enumerate() {
-            check_range(&format!("light[{i}]"), *c, -1e6, 1e6)?;
-        }
-        if DVec3::from(self.light).length_squared() == 0.0 {
-            return Err(Error::param("light", "must be a non-zero direction"));
-        }
-        if self.samples == 0 || self.samples > MAX_SAMPLES_PER_AXIS {
-            return Err(Error::param(
-                "samples",
-                format!(
-                    "must be an integer in [1, {MAX_SAMPLES_PER_AXIS}], got {}",
-                    self.samples
-                ),
-            ));
-        }
-        Ok(())
+impl Params for LambertSphere {
+    fn spec() -> Kind {
+        object(vec![
+            field("ka", number(0.0, 1.0)),
+            field("ia", number(0.0, MAX_INTENSITY)),
+            field("kd", number(0.0, 1.0)),
+            field("il", number(0.0, MAX_INTENSITY)),
+            field("light", direction(1e6)),
+            field("samples", integer(1, MAX_SAMPLES_PER_AXIS as u64)),
+        ])
     }
+}
 
-    /// Parses a JSON parameter object (as the widget and the URL send it), then validates it.
-    pub fn from_json(text: &str) -> Result<Self, Error> {
-        let p: Params = serde_json::from_str(text)
-            .map_err(|e| Error::Invalid(format!("lambert-sphere parameters: {e}")))?;
-        p.validate()?;
-        Ok(p)
+impl LambertSphere {
+    /// The scene of these parameters: the unit sphere at the origin with its one material (no
+    /// specular term), one directional light, seen from +z.
+    pub fn scene(&self) -> Scene {
+        let mut s = Scene {
+            camera: Camera {
+                position: [0.0, 0.0, 5.0],
+                look_at: [0.0; 3],
+                up: [0.0, 1.0, 0.0],
+                ..Camera::default()
+            },
+            ambient: Rgb::grey(self.ia),
+            specular: Specular::Blinn,
+            lights: vec![Light::Directional {
+                direction: self.light,
+                intensity: Rgb::grey(self.il),
+            }],
+            objects: vec![Object::Sphere {
+                center: [0.0; 3],
+                radius: 1.0,
+                material: super::object::DEFAULT_MATERIAL.into(),
+                tessellation: 32,
+                normals: Default::default(),
+            }],
+            ..Scene::default()
+        };
+        s.materials.insert(
+            super::object::DEFAULT_MATERIAL.into(),
+            Material {
+                ka: Rgb::grey(self.ka),
+                kd: Rgb::grey(self.kd),
+                ks: Rgb::grey(0.0),
+                ..Material::default()
+            },
+        );
+        s
     }
+}
+
+/// The work of one render (or band); every count adds up over the bands of a frame.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, ts_rs::TS)]
+pub struct LambertWork {
+    /// Samples that hit the sphere and were shaded.
+    pub shaded_samples: u64,
+    /// Diffuse terms evaluated (0 when the plan skipped the diffuse pass).
+    pub diffuse_evaluations: u64,
 }
 
 /// What one render did, for the widget's stats line and for tests.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct Stats {
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
+pub struct LambertStats {
     pub width: u32,
     pub height: u32,
     pub samples_per_pixel: u32,
-    /// Samples that hit the sphere and were shaded.
-    pub shaded_samples: u64,
-    /// Diffuse terms evaluated (0 when the diffuse pass was skipped).
-    pub diffuse_evaluations: u64,
+    pub work: LambertWork,
     pub skipped: Vec<Skipped>,
 }
 
-/// The intensities of one render, one f64 per pixel (row-major, top row first).
+/// The intensities of one render: RGB per pixel of the rows rendered (row-major, top row first).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Intensities {
     pub width: u32,
-    pub height: u32,
-    pub values: Vec<f64>,
-    pub stats: Stats,
+    pub rows: Rows,
+    pub values: Vec<DVec3>,
+    pub stats: LambertStats,
 }
 
 impl Intensities {
-    /// Grey pixels, intensities clamped to [0, 1] for display.
+    /// Pixels, intensities clamped to [0, 1] for display.
     pub fn to_image(&self) -> RgbaImage {
-        let mut img = RgbaImage::new(self.width, self.height);
-        for y in 0..self.height {
-            for x in 0..self.width {
-                let v = self.values[(y * self.width + x) as usize];
-                img.set_grey(x, y, v as f32);
-            }
+        let mut img = RgbaImage::new(self.width, self.rows.len());
+        for (k, v) in self.values.iter().enumerate() {
+            img.set_rgb(
+                k as u32 % self.width,
+                k as u32 / self.width,
+                v.as_vec3().to_array(),
+            );
         }
         img
     }
+
+    /// Every channel of every pixel, for the error metrics.
+    pub fn channels(&self) -> Vec<f64> {
+        self.values.iter().flat_map(|v| v.to_array()).collect()
+    }
 }
 
-/// Renders the sphere with `p.samples²` regularly spaced samples per pixel (the pixel-area average
-/// by the midpoint rule); background samples count as intensity 0.
-pub fn render(p: &Params, width: u32, height: u32) -> Result<Intensities, Error> {
-    p.validate()?;
+/// Renders the rows `rows` of the sphere with `p.samples²` regularly spaced samples per pixel
+/// (the pixel-area average by the midpoint rule); background samples count as intensity 0.
+pub fn render(
+    p: &LambertSphere,
+    width: u32,
+    height: u32,
+    rows: Rows,
+) -> Result<Intensities, Error> {
+    crate::spec::validate(p)?;
     check_size(width, height)?;
+    rows.check(height)?;
+    let scene = p.scene();
+    let plan = plan(&scene);
+    let lighting = plan.lighting::<DVec3>(&scene);
+    let material = scene.material_of(0).coefficients::<DVec3>();
+    // The viewer is far along +z: V = +z everywhere, as in an orthographic view.
+    let eye = DVec3::new(0.0, 0.0, 1e12);
     let n = p.samples;
-    let l = DVec3::from(p.light).normalize();
-    let i_amb = ambient(p.ka, p.ia);
-    // Leave out what the scene does not need: with k_d·I_l = 0 the diffuse term is 0 everywhere.
-    let diffuse_on = p.kd * p.il > 0.0;
-    let mut skipped = Vec::new();
-    if !diffuse_on {
-        skipped.push(Skipped {
-            pass: "diffuse".into(),
-            reason: "k_d · I_l = 0".into(),
-        });
-    }
     let cx = width as f64 / 2.0;
     let cy = height as f64 / 2.0;
     let r = RADIUS_FRACTION * width.min(height) as f64;
     let step = 1.0 / n as f64;
     let weight = 1.0 / (n as f64 * n as f64);
-    let mut values = Vec::with_capacity(width as usize * height as usize);
+    let mut values = Vec::with_capacity(width as usize * rows.len() as usize);
     let mut shaded = 0u64;
-    for y in 0..height {
+    for y in rows.range() {
         for x in 0..width {
-            let mut sum = 0.0;
+            let mut sum = DVec3::ZERO;
             for j in 0..n {
                 let v = (cy - (y as f64 + (j as f64 + 0.5) * step)) / r;
                 for i in 0..n {
@@ -156,13 +192,10 @@ pub fn render(p: &Params, width: u32, height: u32) -> Result<Intensities, Error>
                         continue;
                     }
                     shaded += 1;
-                    let mut value = i_amb;
-                    if diffuse_on {
-                        // N = (u, v, √(1 − u² − v²)) is a unit vector by construction.
-                        let normal = DVec3::new(u, v, (1.0 - d).sqrt());
-                        value += lambert_cos(p.kd, p.il, normal.dot(l));
-                    }
-                    sum += value;
+                    // N = (u, v, √(1 − u² − v²)) is a unit vector by construction, and on the
+                    // unit sphere the surface point is N itself.
+                    let normal = DVec3::new(u, v, (1.0 - d).sqrt());
+                    sum += lighting.shade(&material, normal, normal, eye);
                 }
             }
             values.push(sum * weight);
@@ -170,15 +203,17 @@ pub fn render(p: &Params, width: u32, height: u32) -> Result<Intensities, Error>
     }
     Ok(Intensities {
         width,
-        height,
+        rows,
         values,
-        stats: Stats {
+        stats: LambertStats {
             width,
             height,
             samples_per_pixel: n * n,
-            shaded_samples: shaded,
-            diffuse_evaluations: if diffuse_on { shaded } else { 0 },
-            skipped,
+            work: LambertWork {
+                shaded_samples: shaded,
+                diffuse_evaluations: if plan.diffuse { shaded } else { 0 },
+            },
+            skipped: plan.skipped,
         },
     })
 }
@@ -187,10 +222,14 @@ pub fn render(p: &Params, width: u32, height: u32) -> Result<Intensities, Error>
 mod tests {
     use super::*;
 
+    fn all(p: &LambertSphere, w: u32, h: u32) -> Intensities {
+        render(p, w, h, Rows::all(h)).unwrap()
+    }
+
     #[test]
     fn centre_pixel_matches_the_formula() {
         // An odd-sized image puts a pixel centre exactly on the sphere's centre, where N = +z.
-        let p = Params {
+        let p = LambertSphere {
             ka: 0.2,
             ia: 0.5,
             kd: 0.6,
@@ -198,60 +237,108 @@ mod tests {
             light: [0.0, 0.0, 1.0],
             samples: 1,
         };
-        let out = render(&p, 101, 101).unwrap();
+        let out = all(&p, 101, 101);
         let centre = out.values[50 * 101 + 50];
-        assert!((centre - (0.1 + 0.6)).abs() < 1e-12, "{centre}");
+        assert!(
+            (centre - DVec3::splat(0.1 + 0.6)).length() < 1e-12,
+            "{centre}"
+        );
         // A corner pixel is background.
-        assert_eq!(out.values[0], 0.0);
+        assert_eq!(out.values[0], DVec3::ZERO);
+    }
+
+    #[test]
+    fn agrees_with_the_shading_module_everywhere() {
+        // The model through the plan against the lecture's formula written out directly.
+        let p = LambertSphere::default();
+        let out = all(&p, 41, 41);
+        let l = DVec3::from(p.light).normalize();
+        let r = RADIUS_FRACTION * 41.0;
+        for y in 0..41 {
+            for x in 0..41 {
+                let (u, v) = ((x as f64 + 0.5 - 20.5) / r, (20.5 - (y as f64 + 0.5)) / r);
+                let d = u * u + v * v;
+                let want = if d > 1.0 {
+                    0.0
+                } else {
+                    let n = DVec3::new(u, v, (1.0 - d).sqrt());
+                    crate::shading::ambient_plus_diffuse(p.ka, p.ia, p.kd, p.il, n, l)
+                };
+                let got = out.values[y * 41 + x];
+                assert!((got - DVec3::splat(want)).abs().max_element() < 1e-14);
+            }
+        }
     }
 
     #[test]
     fn light_from_behind_leaves_only_ambient() {
-        let p = Params {
+        let p = LambertSphere {
             light: [0.0, 0.0, -1.0],
-            ..Params::default()
+            ..LambertSphere::default()
         };
-        let out = render(&p, 33, 33).unwrap();
+        let out = all(&p, 33, 33);
         let ambient = p.ka * p.ia;
         for v in out.values {
-            assert!(v == 0.0 || (v - ambient).abs() < 1e-12);
+            assert!(v == DVec3::ZERO || (v - DVec3::splat(ambient)).length() < 1e-12);
         }
     }
 
     #[test]
     fn bad_parameters_name_the_field() {
-        let p = Params {
+        let p = LambertSphere {
             kd: 1.5,
-            ..Params::default()
+            ..LambertSphere::default()
         };
         assert_eq!(
-            render(&p, 8, 8).unwrap_err().to_string(),
+            render(&p, 8, 8, Rows::all(8)).unwrap_err().to_string(),
             "kd: must lie in [0, 1], got 1.5"
         );
-        let p = Params {
+        let p = LambertSphere {
             light: [0.0; 3],
-            ..Params::default()
+            ..LambertSphere::default()
         };
-        assert!(render(&p, 8, 8)
+        assert!(render(&p, 8, 8, Rows::all(8))
             .unwrap_err()
             .to_string()
             .starts_with("light:"));
-        assert!(render(&Params::default(), 0, 8).is_err());
-        assert!(Params::from_json(r#"{"kd": "x"}"#).is_err());
-        assert!(Params::from_json(r#"{"kdd": 0.5}"#).is_err());
-        assert!(Params::from_json(r#"{"samples": 0}"#).is_err());
-        assert!(Params::from_json("{}").is_ok());
+        let d = LambertSphere::default();
+        assert!(render(&d, 0, 8, Rows::all(8)).is_err());
+        assert!(render(&d, 8, 8, Rows { begin: 4, end: 9 }).is_err());
+        let parse = |t: &str| crate::spec::parse::<LambertSphere>("lambert-sphere", t);
+        assert!(parse(r#"{"kd": "x"}"#).is_err());
+        assert!(parse(r#"{"kdd": 0.5}"#).is_err());
+        assert!(parse(r#"{"samples": 0}"#).is_err());
+        assert!(parse(r#"{"light": [1e7, 0, 0]}"#).is_err());
+        assert!(parse("{}").is_ok());
     }
 
     #[test]
     fn zero_diffuse_is_skipped_and_counted() {
-        let p = Params {
+        let p = LambertSphere {
             kd: 0.0,
-            ..Params::default()
+            ..LambertSphere::default()
         };
-        let out = render(&p, 16, 16).unwrap();
-        assert_eq!(out.stats.diffuse_evaluations, 0);
+        let out = all(&p, 16, 16);
+        assert_eq!(out.stats.work.diffuse_evaluations, 0);
         assert_eq!(out.stats.skipped[0].pass, "diffuse");
-        assert!(out.stats.shaded_samples > 0);
+        assert!(out.stats.work.shaded_samples > 0);
+    }
+
+    #[test]
+    fn bands_assemble_into_the_frame() {
+        let p = LambertSphere {
+            samples: 2,
+            ..LambertSphere::default()
+        };
+        let full = all(&p, 30, 23);
+        let mut values = Vec::new();
+        let mut shaded = 0;
+        for (b, e) in [(0, 7), (7, 8), (8, 23)] {
+            let band = render(&p, 30, 23, Rows { begin: b, end: e }).unwrap();
+            values.extend(band.values);
+            shaded += band.stats.work.shaded_samples;
+        }
+        assert_eq!(values, full.values);
+        assert_eq!(shaded, full.stats.work.shaded_samples);
     }
 }

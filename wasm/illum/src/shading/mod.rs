@@ -1,8 +1,19 @@
 //! The basic illumination model of the lecture, one term per file: ambient light, Lambert's
-//! diffuse reflection, and (in later work) the specular terms and their sum over lights.
+//! diffuse reflection, the specular terms (Phong and Blinn), the materials, and the model that
+//! sums them over the lights (`model`), written once for f32 and f64 (`real`).
 
 pub mod ambient;
+pub mod colour;
 pub mod lambert;
+pub mod material;
+pub mod model;
+pub mod real;
+pub mod specular;
 
 pub use ambient::ambient;
+pub use colour::{luminance, Rgb};
 pub use lambert::{ambient_plus_diffuse, lambert, lambert_cos};
+pub use material::{Coefficients, Material, Specular, MAX_EXPONENT};
+pub use model::{Lighting, Passes, Terms};
+pub use real::{Real, Vector};
+pub use specular::{halfway, lobe, reflect};
