@@ -45,7 +45,7 @@ def _registered_widgets():
     import os
     import re as _re
 
-    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "web", "src", "widgets", "widget.ts")
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "web", "src", "ui", "registry.ts")
     with open(path, encoding="utf-8") as f:
         text = f.read()
     block = text[text.index("export const registry"):]

@@ -77,7 +77,7 @@ test('samples per pixel: the log-log curve is measured and the setting marked', 
   await root.locator('select[data-param=samples]').selectOption('4');
   await expect(root).toHaveAttribute('data-samples-shown', '4');
   await expect(root.locator('[data-role=plot-caption]')).toContainText('now 4×4');
-  expect(await distinctColours(page, `${W} canvas[data-role=plot]`)).toBeGreaterThan(2);
+  expect(await distinctColours(page, `${W} [data-role=plot] canvas`)).toBeGreaterThan(2);
   expect(problems.list).toEqual([]);
 });
 

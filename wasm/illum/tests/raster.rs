@@ -894,3 +894,42 @@ fn scene_parameters_are_validated_by_name() {
     assert_eq!(Shading::from_name("gouraud").unwrap(), Shading::Gouraud);
     assert!(Shading::from_name("x").is_err());
 }
+
+#[test]
+fn the_trace_records_the_worst_incremental_deviation_so_far() {
+    // A long, steep triangle: the incremental form drifts a little from the direct one.
+    let tri = [
+        v(0.3, 0.7, 0.93),
+        v(250.1, 90.4, 0.11),
+        v(30.9, 199.2, 0.57),
+    ];
+    let g = gouraud::rasterize(&tri, 256, 200, Evaluation::Incremental, true).unwrap();
+    let t = g.trace.unwrap();
+    let mut worst = 0f64;
+    let mut prev = 0f64;
+    for s in &t.scanlines {
+        worst = worst
+            .max((s.i4.i - s.i4.i_direct).abs())
+            .max((s.i5.i - s.i5.i_direct).abs());
+        assert_eq!(s.worst_so_far, worst);
+        for p in &s.pixels {
+            worst = worst.max((p.i - p.i_direct).abs());
+            assert_eq!(p.worst_so_far, worst);
+            assert!(p.worst_so_far >= prev);
+            prev = p.worst_so_far;
+        }
+    }
+    assert!(
+        worst > 0.0 && worst <= g.bound,
+        "{worst} vs bound {}",
+        g.bound
+    );
+    let direct = gouraud::rasterize(&tri, 256, 200, Evaluation::Direct, true).unwrap();
+    assert!(direct
+        .trace
+        .unwrap()
+        .scanlines
+        .iter()
+        .flat_map(|s| &s.pixels)
+        .all(|p| p.worst_so_far == 0.0));
+}

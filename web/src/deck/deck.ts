@@ -2,7 +2,7 @@
 // fullscreen.
 
 import { engine } from '../engine/client';
-import { registry, type WidgetInstance } from '../widgets/widget';
+import { registry, type WidgetInstance } from '../ui/registry';
 import { renderMarkdown } from './markdown';
 import type { Slide } from './slides';
 import { formatHash, parseHash, type Location } from './url';

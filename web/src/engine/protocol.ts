@@ -1,58 +1,49 @@
-// The typed request/response protocol between the engine client and its worker.
+// The typed request/response protocol between the engine client and its workers. The payload
+// types (stats, traces, curves, catalog) are generated from the core's Rust types.
+
+import type { ExperimentStep } from './generated/core';
+
+export type { Curve } from './generated/core';
+
+/** A band of rows `[begin, end)` of the screen. */
+export type Band = [number, number];
 
 export type Request =
-  | { kind: 'render'; scene: string; params: unknown; width: number; height: number }
-  | { kind: 'experiment'; name: string; params: unknown }
+  | { kind: 'render'; scene: string; params: unknown; width: number; height: number; rows?: Band }
   /** Runs an algorithm with its step trace recorded (gouraud, phong-normals, …). */
   | { kind: 'trace'; name: string; params: unknown }
+  /** One step of an error-against-run-time experiment (the reference, then one setting). */
+  | { kind: 'experiment-step'; name: string; params: unknown }
+  /** A link's state restored by the core, field by field. */
+  | { kind: 'sanitize'; name: string; raw: unknown }
   /** Test-only: makes the wasm core panic, to exercise the recovery path. */
   | { kind: 'test-panic'; message: string };
 
 export interface Image {
   width: number;
   height: number;
-  pixels: Uint8ClampedArray;
+  pixels: Uint8ClampedArray<ArrayBuffer>;
 }
 
-export interface RenderResult {
+export interface RenderReply {
   kind: 'render';
-  /** The first image (most scenes have one). */
-  width: number;
-  height: number;
-  pixels: Uint8ClampedArray;
-  /** All images of the frame, in the order the scene documents. */
   images: Image[];
   stats: Record<string, unknown>;
   /** Milliseconds the core spent, measured inside the worker. */
   coreMs: number;
 }
 
-export interface LogLogPoint {
-  setting: number;
-  seconds: number;
-  error: number;
+export interface Sanitized<T = unknown> {
+  value: T;
+  problems: string[];
 }
 
-export interface Curve {
-  name: string;
-  knob: string;
-  reference: string;
-  metric: string;
-  points: LogLogPoint[];
-  order: number | null;
-}
-
-export interface ExperimentResult {
-  kind: 'experiment';
-  curve: Curve;
-}
-
-export interface TraceResult {
-  kind: 'trace';
-  data: unknown;
-}
-
-export type Result = RenderResult | ExperimentResult | TraceResult | { kind: 'test-panic' };
+export type Reply =
+  | RenderReply
+  | { kind: 'trace'; data: unknown }
+  | { kind: 'experiment-step'; step: ExperimentStep }
+  | { kind: 'sanitize'; sanitized: Sanitized }
+  | { kind: 'test-panic' };
 
 export interface RequestMessage {
   id: number;
@@ -60,7 +51,7 @@ export interface RequestMessage {
 }
 
 export type ResponseMessage =
-  | { id: number; ok: true; result: Result }
-  /** `fatal`: the wasm module trapped (a panic); the client restarts the worker. */
+  | { id: number; ok: true; reply: Reply }
+  /** `fatal`: the wasm module trapped (a panic); the client restarts that worker. */
   | { id: number; ok: false; error: string; fatal: boolean }
   | { id: -1; ok: true; ready: true };

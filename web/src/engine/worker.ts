@@ -1,47 +1,45 @@
-// The module worker that hosts the wasm core. One request at a time; the client makes sure only
-// the latest request of each widget reaches it.
+// A module worker hosting one wasm instance of the core and its session (meshes and experiment
+// runs are kept between requests). One request at a time; the pool decides what reaches it.
 
 import init, * as core from './pkg/illum_web.js';
 import wasmUrl from './pkg/illum_web_bg.wasm?url';
-import type { Image, RequestMessage, ResponseMessage, Result } from './protocol';
+import type { Image, Reply, RequestMessage, ResponseMessage } from './protocol';
 
 const scope = self as unknown as DedicatedWorkerGlobalScope;
+let engine: core.Engine | null = null;
 const ready = init({ module_or_path: wasmUrl }).then(() => {
+  engine = new core.Engine();
   scope.postMessage({ id: -1, ok: true, ready: true } satisfies ResponseMessage);
 });
 
-function handle(msg: RequestMessage): { result: Result; transfer: Transferable[] } {
+function handle(msg: RequestMessage): { reply: Reply; transfer: Transferable[] } {
   const r = msg.request;
+  const e = engine!;
   switch (r.kind) {
     case 'render': {
       const t0 = performance.now();
-      const frame = core.render(r.scene, JSON.stringify(r.params), r.width, r.height);
+      const [b, end] = r.rows ?? [0, 0];
+      const frame = e.render(r.scene, JSON.stringify(r.params), r.width, r.height, b, end);
       const images: Image[] = [];
       for (let i = 0; i < frame.image_count(); i++) {
         const bytes = frame.take_pixels(i);
-        const pixels = new Uint8ClampedArray(bytes.buffer, bytes.byteOffset, bytes.byteLength);
+        const pixels = new Uint8ClampedArray(bytes.buffer as ArrayBuffer, bytes.byteOffset, bytes.byteLength);
         images.push({ width: frame.width(i), height: frame.height(i), pixels });
       }
       const stats = JSON.parse(frame.stats_json()) as Record<string, unknown>;
       frame.free();
       const coreMs = performance.now() - t0;
-      const first = images[0] ?? { width: 0, height: 0, pixels: new Uint8ClampedArray(0) };
-      return {
-        result: { kind: 'render', ...first, images, stats, coreMs },
-        transfer: images.map((m) => m.pixels.buffer),
-      };
+      return { reply: { kind: 'render', images, stats, coreMs }, transfer: images.map((m) => m.pixels.buffer) };
     }
-    case 'trace': {
-      const data = JSON.parse(core.trace(r.name, JSON.stringify(r.params))) as unknown;
-      return { result: { kind: 'trace', data }, transfer: [] };
-    }
-    case 'experiment': {
-      const curve = JSON.parse(core.run_experiment(r.name, JSON.stringify(r.params)));
-      return { result: { kind: 'experiment', curve }, transfer: [] };
-    }
+    case 'trace':
+      return { reply: { kind: 'trace', data: JSON.parse(e.trace(r.name, JSON.stringify(r.params))) }, transfer: [] };
+    case 'experiment-step':
+      return { reply: { kind: 'experiment-step', step: JSON.parse(e.experiment_step(r.name, JSON.stringify(r.params))) }, transfer: [] };
+    case 'sanitize':
+      return { reply: { kind: 'sanitize', sanitized: JSON.parse(e.sanitize(r.name, JSON.stringify(r.raw ?? null))) }, transfer: [] };
     case 'test-panic':
       core.test_panic(r.message);
-      return { result: { kind: 'test-panic' }, transfer: [] };
+      return { reply: { kind: 'test-panic' }, transfer: [] };
   }
 }
 
@@ -49,12 +47,12 @@ scope.onmessage = async (ev: MessageEvent<RequestMessage>) => {
   await ready;
   const msg = ev.data;
   try {
-    const { result, transfer } = handle(msg);
-    scope.postMessage({ id: msg.id, ok: true, result } satisfies ResponseMessage, transfer);
-  } catch (e) {
+    const { reply, transfer } = handle(msg);
+    scope.postMessage({ id: msg.id, ok: true, reply } satisfies ResponseMessage, transfer);
+  } catch (err) {
     // A wasm trap (RuntimeError) means a Rust panic: the module's state is no longer trusted.
-    const trapped = e instanceof WebAssembly.RuntimeError;
-    let error = e instanceof Error ? e.message : String(e);
+    const trapped = err instanceof WebAssembly.RuntimeError;
+    let error = err instanceof Error ? err.message : String(err);
     if (trapped) {
       let panic = '';
       try {

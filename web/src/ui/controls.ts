@@ -69,3 +69,25 @@ export function select(
   el.append(name, sel);
   return el;
 }
+
+/** A labelled checkbox. */
+export function toggle(key: string, label: string, checked: boolean, onChange: (v: boolean) => void): { el: HTMLElement; set(v: boolean): void } {
+  const el = document.createElement('label');
+  el.className = 'control control-toggle';
+  const input = document.createElement('input');
+  input.type = 'checkbox';
+  input.checked = checked;
+  input.dataset.param = key;
+  input.setAttribute('aria-label', key);
+  input.addEventListener('change', () => onChange(input.checked));
+  const name = document.createElement('span');
+  name.className = 'control-name';
+  name.innerHTML = label;
+  el.append(input, name);
+  return {
+    el,
+    set(v: boolean) {
+      input.checked = v;
+    },
+  };
+}

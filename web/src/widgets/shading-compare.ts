@@ -5,7 +5,8 @@
 // current tessellation ringed. Drag on any image to put the highlight under the pointer.
 
 import { Dropped } from '../engine/client';
-import type { Curve, RenderResult } from '../engine/protocol';
+import type { Curve } from '../engine/protocol';
+import type { RenderResult } from '../engine/client';
 import { dragHighlight, lightForHighlight, type Vec3 } from '../ui/light-drag';
 import { drawLogLogSeries, type Series } from '../ui/loglog';
 import { select, slider } from '../ui/controls';

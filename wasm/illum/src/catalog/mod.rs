@@ -11,9 +11,13 @@ mod scenes;
 mod session;
 mod traces;
 
-pub use scenes::{CompareStats, MethodStats, PolygonStats, ShadingCompare};
+pub use scenes::{
+    CompareStats, MethodStats, PolygonStats, SceneFile, SceneFileStats, ShadingCompare,
+};
 pub use session::{CacheUse, ExperimentStep, Session};
-pub use traces::{GouraudRequest, NormalsRequest, ProfileRequest};
+pub use traces::{
+    GouraudRequest, HighlightLight, LambertLight, LightAnswer, NormalsRequest, ProfileRequest,
+};
 
 use crate::error::Error;
 use crate::image::{RgbaImage, Rows};

@@ -191,3 +191,39 @@ fn experiments_run_in_steps() {
     // One step for the reference, one per setting.
     assert_eq!(steps, n + 1);
 }
+
+/// The light the `highlight-light` query returns for a pixel puts the brightest point of a
+/// Phong-shaded sphere on that pixel (found here by scanning the rendered image).
+#[test]
+fn a_highlight_lands_where_the_pointer_asks() {
+    let mut s = session();
+    let scene = json!({"mesh": "sphere", "tessellation": 64,
+        "illumination": {"material": {"kd": 0.0, "ks": 1.0, "ns": 400}}});
+    for (x, y) in [(60.5, 70.5), (50.5, 60.5), (72.5, 80.5)] {
+        let q = json!({"scene": scene, "width": 128, "height": 128, "x": x, "y": y});
+        let a = s.trace("highlight-light", &q.to_string()).unwrap();
+        assert_eq!(a["hit"], true, "({x}, {y}): {a}");
+        let mut params = scene.clone();
+        params["illumination"]["lights"] =
+            json!([{"type": "directional", "direction": a["light"]}]);
+        let img = &s
+            .render("polygon-scene", &params.to_string(), &Screen::new(128, 128))
+            .unwrap()
+            .images[0];
+        let brightest = (0..128 * 128).max_by_key(|&k| img.pixels[4 * k]).unwrap();
+        let (bx, by) = (
+            (brightest % 128) as f64 + 0.5,
+            (brightest / 128) as f64 + 0.5,
+        );
+        assert!(
+            (bx - x).abs() <= 2.0 && (by - y).abs() <= 2.0,
+            "asked for ({x}, {y}), brightest at ({bx}, {by})"
+        );
+    }
+    // Off the object: no light.
+    let off = json!({"scene": scene, "width": 128, "height": 128, "x": 2.5, "y": 2.5});
+    assert_eq!(
+        s.trace("highlight-light", &off.to_string()).unwrap()["hit"],
+        false
+    );
+}

@@ -8,7 +8,9 @@ use crate::raster::gouraud::{self, Evaluation, Gouraud, Vertex};
 use crate::raster::phong::{self, NormalScanline, NormalVertex};
 use crate::raster::profile::{self, Profile, DEFAULT_MIN_JUMP};
 use crate::scene::polygon::{Illumination, PolygonScene};
+use crate::shading::reflect;
 use crate::spec::{choice, field, integer, list, number, object, required, Kind, Params};
+use glam::Vec3;
 use serde::{Deserialize, Serialize};
 
 pub(super) fn all() -> Vec<TraceEntry> {
@@ -22,6 +24,16 @@ pub(super) fn all() -> Vec<TraceEntry> {
             "phong-normals",
             "Phong shading's normal interpolation on one screen triangle, before and after renormalisation",
             normals_trace,
+        ),
+        TraceEntry::new::<LambertLight, _>(
+            "lambert-light",
+            "query: the light direction that makes the lambert sphere brightest under a pixel (L = N)",
+            lambert_light,
+        ),
+        TraceEntry::new::<HighlightLight, _>(
+            "highlight-light",
+            "query: the light direction that puts the polygon scene's highlight under a pixel, L = 2(N·V)N − V",
+            highlight_light,
         ),
         TraceEntry::new::<ProfileRequest, _>(
             "scanline-profile",
@@ -212,4 +224,144 @@ fn profile_trace(session: &mut Session, p: ProfileRequest) -> Result<Profile, Er
         .scene
         .render_mesh(&mesh, p.scene.shading, p.width, p.height, rows)?;
     profile::scanline(&frame, p.row, p.min_jump)
+}
+
+/// A pixel position `(x, y)` (fractional, y down) on a `width × height` image.
+fn pixel_fields() -> Vec<crate::spec::Field> {
+    let side = crate::image::MAX_SIDE as u64;
+    vec![
+        field("width", integer(1, side)),
+        field("height", integer(1, side)),
+        field("x", number(-1e6, 1e6)),
+        field("y", number(-1e6, 1e6)),
+    ]
+}
+
+/// The parameters of the `lambert-light` query.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ts_rs::TS)]
+#[serde(default, deny_unknown_fields)]
+pub struct LambertLight {
+    pub width: u32,
+    pub height: u32,
+    pub x: f64,
+    pub y: f64,
+}
+
+impl Default for LambertLight {
+    fn default() -> Self {
+        LambertLight {
+            width: 512,
+            height: 512,
+            x: 256.0,
+            y: 256.0,
+        }
+    }
+}
+
+impl Params for LambertLight {
+    fn spec() -> Kind {
+        object(pixel_fields())
+    }
+}
+
+/// A light direction asked for by a pointer.
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
+pub struct LightAnswer {
+    /// Whether the pixel shows a surface (otherwise `light` is null: keep the light as it is).
+    pub hit: bool,
+    pub light: Option<[f64; 3]>,
+    /// The surface point and its unit normal under the pixel.
+    pub point: Option<[f64; 3]>,
+    pub normal: Option<[f64; 3]>,
+}
+
+fn lambert_light(_: &mut Session, p: LambertLight) -> Result<LightAnswer, Error> {
+    Ok(LightAnswer {
+        hit: true,
+        light: Some(crate::scene::lambert_sphere::light_at(
+            p.width, p.height, p.x, p.y,
+        )),
+        point: None,
+        normal: None,
+    })
+}
+
+/// The parameters of the `highlight-light` query: the polygon scene and a pixel of its image.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ts_rs::TS)]
+#[serde(default, deny_unknown_fields)]
+pub struct HighlightLight {
+    pub scene: PolygonScene,
+    pub width: u32,
+    pub height: u32,
+    pub x: f64,
+    pub y: f64,
+}
+
+impl Default for HighlightLight {
+    fn default() -> Self {
+        let at = LambertLight::default();
+        HighlightLight {
+            scene: PolygonScene::default(),
+            width: at.width,
+            height: at.height,
+            x: at.x,
+            y: at.y,
+        }
+    }
+}
+
+impl Params for HighlightLight {
+    fn spec() -> Kind {
+        let mut fields = vec![field("scene", PolygonScene::spec())];
+        fields.extend(pixel_fields());
+        object(fields)
+    }
+
+    fn check(&self) -> Result<(), Error> {
+        self.scene.check()
+    }
+}
+
+/// The surface point under the pixel (the scene's exact normals), then the light whose mirror
+/// direction about the normal is the direction to the eye: the highlight lands there.
+fn highlight_light(session: &mut Session, p: HighlightLight) -> Result<LightAnswer, Error> {
+    let object = p.scene.object();
+    let mesh = session.cached(&format!("mesh:{}", object.mesh_key()), || {
+        object.tessellate()
+    })?;
+    let (x, y) = (p.x.floor(), p.y.floor());
+    let inside = x >= 0.0 && y >= 0.0 && x < p.width as f64 && y < p.height as f64;
+    let hit = if inside {
+        crate::raster::probe_surface(
+            &mesh,
+            &p.scene.camera(),
+            &p.scene.options(),
+            p.width,
+            p.height,
+            x as u32,
+            y as u32,
+        )?
+    } else {
+        None
+    };
+    Ok(match hit {
+        None => LightAnswer {
+            hit: false,
+            light: None,
+            point: None,
+            normal: None,
+        },
+        Some((point, n)) => {
+            let n = n.normalize_or_zero();
+            let v = (p.scene.camera().eye() - point).normalize_or_zero();
+            let l: Vec3 = reflect(v, n);
+            let dir = |a: Vec3| a.as_dvec3().to_array();
+            LightAnswer {
+                hit: true,
+                light: Some(dir(l)),
+                point: Some(dir(point)),
+                normal: Some(dir(n)),
+            }
+        }
+    })
 }

@@ -36,6 +36,7 @@ pub const UNIT_ROUNDOFF: f64 = f64::EPSILON / 2.0;
 
 /// A vertex of the screen triangle with its intensity `I_i`.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
+#[ts(rename = "GouraudVertex")]
 pub struct Vertex {
     pub x: f64,
     pub y: f64,
@@ -53,6 +54,7 @@ pub enum Evaluation {
 
 /// One shaded pixel.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
+#[ts(rename = "GouraudPixel")]
 pub struct Pixel {
     pub x: u32,
     pub y: u32,
@@ -101,6 +103,9 @@ pub struct PixelTerms {
     pub i: f64,
     /// The direct `w4·I4 + w5·I5` (from the direct `I_4`, `I_5`), for comparison.
     pub i_direct: f64,
+    /// The largest `|incremental − direct|` of every edge value and pixel computed so far, this
+    /// pixel included (0 for direct evaluation).
+    pub worst_so_far: f64,
 }
 
 /// One scanline of the trace.
@@ -115,6 +120,8 @@ pub struct ScanlineTerms {
     pub i5: EdgeTerms,
     /// `ΔI_p = (I_5 − I_4)/(x_5 − x_4)`, the per-pixel increment (0 when `x_5 = x_4`).
     pub delta_ip: f64,
+    /// The largest `|incremental − direct|` so far, after this scanline's `I_4` and `I_5`.
+    pub worst_so_far: f64,
     /// The covered pixels, left to right (possibly none).
     pub pixels: Vec<PixelTerms>,
 }
@@ -123,6 +130,7 @@ pub struct ScanlineTerms {
 /// scanline by scanline the edge crossings with I4 and I5, then each pixel's I_p. A stepper
 /// replays this record; it never recomputes it.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ts_rs::TS)]
+#[ts(rename = "GouraudTrace")]
 pub struct Trace {
     pub evaluation: Evaluation,
     pub vertices: [Vertex; 3],
@@ -277,9 +285,14 @@ pub fn rasterize(
     let mut scanlines = Vec::new();
     let (mut left_run, mut right_run) = (None, None);
     let (mut max_rows, mut max_span) = (0u64, 0u64);
+    let mut worst = 0f64;
     for_each_span(&points, width, height, |s: &Span| {
         let (i4, rows4) = edge_terms(tri, &s.left, evaluation, &mut left_run);
         let (i5, rows5) = edge_terms(tri, &s.right, evaluation, &mut right_run);
+        worst = worst
+            .max((i4.i - i4.i_direct).abs())
+            .max((i5.i - i5.i_direct).abs());
+        let worst_edges = worst;
         max_rows = max_rows.max(rows4).max(rows5);
         let (x4, x5) = (i4.x, i5.x);
         // A span that covers a centre is wider than zero, except for a sliver narrower than the
@@ -303,8 +316,10 @@ pub fn rasterize(
                 Evaluation::Incremental => ip + delta_ip,
             };
             pixels.push(Pixel { x, y: s.row, i: ip });
+            worst = worst.max((ip - i_direct).abs());
             if trace {
                 row_terms.push(PixelTerms {
+                    worst_so_far: worst,
                     x,
                     xp,
                     w4,
@@ -317,6 +332,7 @@ pub fn rasterize(
         max_span = max_span.max((s.x_end - s.x_begin).saturating_sub(1) as u64);
         if trace {
             scanlines.push(ScanlineTerms {
+                worst_so_far: worst_edges,
                 row: s.row,
                 ys: s.ys,
                 i4,

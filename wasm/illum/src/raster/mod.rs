@@ -18,4 +18,6 @@ pub mod renderer;
 pub mod scanline;
 
 pub use camera::{Camera, Projection};
-pub use renderer::{render, render_meshes, Frame, Options, Renderer, Shading, Stats};
+pub use renderer::{
+    probe_surface, render, render_meshes, Frame, Options, Renderer, Shading, Stats,
+};

@@ -33,6 +33,8 @@ pub struct NormalPixel {
     pub length: f64,
     /// `N/|N|` (zero when `N` is zero: opposite normals that cancel).
     pub unit: [f64; 3],
+    /// `|N/|N||`: 1 after renormalising, 0 where the normals cancelled.
+    pub unit_length: f64,
     /// The model with `unit` (ambient only where `unit` is zero); for a coloured illumination
     /// its luminance.
     pub i: f64,
@@ -111,6 +113,7 @@ pub fn rasterize_normals(
                     n: n.into(),
                     length: n.length(),
                     unit: unit.into(),
+                    unit_length: unit.length(),
                     i: luminance(lighting.shade(&material, DVec3::ZERO, unit, eye).to_array()),
                 }
             })

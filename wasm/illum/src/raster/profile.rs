@@ -323,6 +323,7 @@ mod tests {
             mesh: MeshKind::Cylinder,
             tessellation: Some(n),
             shading: Shading::Gouraud,
+            camera: Some(crate::raster::Camera::default()),
             ..Params::default()
         };
         p.illumination.material.ks = crate::shading::Rgb::grey(0.0);
@@ -333,8 +334,8 @@ mod tests {
             intensity: crate::shading::Rgb::grey(1.0),
         }];
         let frame = p.render(w, h).unwrap();
-        let proj = p.camera.projection(w, h);
-        let eye = p.camera.eye();
+        let proj = p.camera().projection(w, h);
+        let eye = p.camera().eye();
         let mesh = p.build_mesh().unwrap();
         let row = h / 2;
         let ys = row as f64 + 0.5;

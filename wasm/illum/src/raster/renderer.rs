@@ -86,6 +86,7 @@ impl Default for Options {
 /// The work one draw did, by kind. Every field is a count that adds up over the bands of a
 /// frame: per-triangle and per-vertex work is counted by the band that holds the first row.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, ts_rs::TS)]
+#[ts(rename = "RasterStats")]
 pub struct Stats {
     pub triangles: u64,
     /// Zero-area triangles (in view space), skipped.
@@ -115,6 +116,10 @@ pub struct Renderer {
     rows: Rows,
     intensity: Vec<Vec3>,
     depth: Vec<f32>,
+    /// A column of the band whose frontmost surface point and normal an exact-normal draw
+    /// records (see [`probe_surface`]).
+    probe: Option<u32>,
+    probed: Option<(Vec3, Vec3)>,
 }
 
 fn check_mesh(mesh: &Mesh) -> Result<(), Error> {
@@ -159,11 +164,11 @@ struct Target<'a> {
 
 impl Target<'_> {
     /// Clips, projects and fills one triangle whose attribute slot 0 is reserved for the depth;
-    /// `shade` turns the interpolated attributes of a pixel into its intensity.
+    /// `shade` turns the column and the interpolated attributes of a pixel into its intensity.
     fn fill<const N: usize>(
         &mut self,
         tri: [ClipVertex<N>; 3],
-        shade: &mut impl FnMut(&[f32; N]) -> Vec3,
+        shade: &mut impl FnMut(u32, &[f32; N]) -> Vec3,
     ) {
         let first = self.rows.is_first() as u64;
         let (n, poly) = clip_near(&tri, self.proj.near);
@@ -189,7 +194,7 @@ impl Target<'_> {
     fn fill_screen<const N: usize>(
         &mut self,
         tri: [(DVec2, [f32; N]); 3],
-        shade: &mut impl FnMut(&[f32; N]) -> Vec3,
+        shade: &mut impl FnMut(u32, &[f32; N]) -> Vec3,
     ) {
         let points = tri.map(|t| t.0);
         let attrs = tri.map(|t| t.1);
@@ -227,7 +232,7 @@ impl Target<'_> {
                 let idx = row + x;
                 if a[0] > depth[idx] {
                     depth[idx] = a[0];
-                    intensity[idx] = shade(&a);
+                    intensity[idx] = shade(x as u32, &a);
                 } else {
                     stats.depth_rejected += 1;
                 }
@@ -252,6 +257,8 @@ impl Renderer {
             rows,
             intensity: vec![Vec3::ZERO; n],
             depth: vec![0.0; n],
+            probe: None,
+            probed: None,
         })
     }
 
@@ -337,6 +344,7 @@ impl Renderer {
             stats: &mut stats,
         };
         let mut pixel_shadings = 0u64;
+        let mut probe = self.probe.map(|x| (x, None));
         for (t, tri) in mesh.triangles.iter().enumerate() {
             let idx = tri.map(|i| i as usize);
             let [va, vb, vc] = idx.map(|i| view[i]);
@@ -370,7 +378,7 @@ impl Renderer {
                         view: view[i],
                         attr: [0.0],
                     });
-                    target.fill(v, &mut |_: &[f32; 1]| i_flat);
+                    target.fill(v, &mut |_, _: &[f32; 1]| i_flat);
                 }
                 Shading::Gouraud => {
                     let v = idx.map(|i| {
@@ -380,7 +388,7 @@ impl Renderer {
                             attr: [0.0, c.x, c.y, c.z],
                         }
                     });
-                    target.fill(v, &mut |a: &[f32; 4]| Vec3::new(a[1], a[2], a[3]));
+                    target.fill(v, &mut |_, a: &[f32; 4]| Vec3::new(a[1], a[2], a[3]));
                 }
                 Shading::Phong => {
                     let v = idx.map(|i| {
@@ -390,7 +398,7 @@ impl Renderer {
                             attr: [0.0, p.x, p.y, p.z, n.x, n.y, n.z],
                         }
                     });
-                    target.fill(v, &mut |a: &[f32; 7]| {
+                    target.fill(v, &mut |_, a: &[f32; 7]| {
                         pixel_shadings += 1;
                         let n = Vec3::new(a[4], a[5], a[6]);
                         // Opposite vertex normals can cancel; the model then uses the face.
@@ -411,20 +419,64 @@ impl Renderer {
                             attr: [0.0, p.x, p.y, p.z, uv.x, uv.y],
                         }
                     });
-                    target.fill(v, &mut |a: &[f32; 6]| {
+                    target.fill(v, &mut |x, a: &[f32; 6]| {
                         pixel_shadings += 1;
                         let n = mesh
                             .surface
                             .normal(part, Vec2::new(a[4], a[5]))
                             .unwrap_or(n_face);
-                        shade(Vec3::new(a[1], a[2], a[3]), n)
+                        let p = Vec3::new(a[1], a[2], a[3]);
+                        // The last write that passes the depth test is the frontmost surface.
+                        if probe.is_some_and(|(px, _)| px == x) {
+                            probe = Some((x, Some((p, n))));
+                        }
+                        shade(p, n)
                     });
                 }
             }
         }
         stats.pixel_shadings = pixel_shadings;
+        if let Some((_, hit)) = probe {
+            self.probed = hit.or(self.probed);
+        }
         Ok(stats)
     }
+}
+
+/// The frontmost surface point of `mesh` seen at the centre of pixel `(x, y)` of a `width ×
+/// height` screen, with the exact surface normal there, or `None` where the pixel shows no
+/// surface (back faces culled as `options` says). This is how a widget turns a pointer position
+/// into a point of the surface, e.g. to put a highlight under the pointer.
+pub fn probe_surface(
+    mesh: &Mesh,
+    camera: &Camera,
+    options: &Options,
+    width: u32,
+    height: u32,
+    x: u32,
+    y: u32,
+) -> Result<Option<(Vec3, Vec3)>, Error> {
+    if x >= width || y >= height {
+        return Ok(None);
+    }
+    let mut r = Renderer::new(
+        width,
+        height,
+        Rows {
+            begin: y,
+            end: y + 1,
+        },
+    )?;
+    r.probe = Some(x);
+    let dark = Lighting::new(
+        crate::shading::Rgb::grey(0.0),
+        &[],
+        Default::default(),
+        Default::default(),
+    );
+    let material = crate::shading::Material::default().coefficients();
+    r.draw(mesh, &material, camera, &dark, Shading::Exact, options)?;
+    Ok(r.probed)
 }
 
 impl std::ops::AddAssign for Stats {

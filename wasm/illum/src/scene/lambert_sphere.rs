@@ -107,6 +107,30 @@ impl LambertSphere {
     }
 }
 
+/// The direction towards the light that a pointer at pixel position `(x, y)` of a `width ×
+/// height` image asks for: inside the sphere's silhouette the normal under the pointer, `L = N`
+/// (the point under the pointer becomes the brightest one); outside it the light tilts past the
+/// horizon, up to straight behind the sphere one radius beyond the rim. Non-finite positions give
+/// the light from the viewer.
+pub fn light_at(width: u32, height: u32, x: f64, y: f64) -> [f64; 3] {
+    let r = RADIUS_FRACTION * width.min(height).max(1) as f64;
+    let u = (x - width as f64 / 2.0) / r;
+    let v = (height as f64 / 2.0 - y) / r;
+    let d = u * u + v * v;
+    if !d.is_finite() {
+        return [0.0, 0.0, 1.0];
+    }
+    let z = if d <= 1.0 {
+        (1.0 - d).sqrt()
+    } else {
+        -(d - 1.0).min(1.0)
+    };
+    DVec3::new(u, v, z)
+        .try_normalize()
+        .unwrap_or(DVec3::Z)
+        .to_array()
+}
+
 /// The work of one render (or band); every count adds up over the bands of a frame.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, ts_rs::TS)]
 pub struct LambertWork {
@@ -322,6 +346,20 @@ mod tests {
         assert_eq!(out.stats.work.diffuse_evaluations, 0);
         assert_eq!(out.stats.skipped[0].pass, "diffuse");
         assert!(out.stats.work.shaded_samples > 0);
+    }
+
+    #[test]
+    fn the_light_follows_the_pointer() {
+        // The centre pixel: light from the viewer; on the rim: grazing; beyond: behind.
+        assert_eq!(light_at(100, 100, 50.0, 50.0), [0.0, 0.0, 1.0]);
+        let rim = light_at(100, 100, 50.0 + 45.0, 50.0);
+        assert!((rim[0] - 1.0).abs() < 1e-12 && rim[2].abs() < 1e-12);
+        // Two radii out: z = −1 against u = 2, so L = (2, 0, −1)/√5.
+        let beyond = light_at(100, 100, 50.0 + 90.0, 50.0);
+        assert!((beyond[2] + 1.0 / 5f64.sqrt()).abs() < 1e-12, "{beyond:?}");
+        // Up on the screen is +y.
+        assert!(light_at(100, 100, 50.0, 20.0)[1] > 0.0);
+        assert_eq!(light_at(100, 100, f64::NAN, 0.0), [0.0, 0.0, 1.0]);
     }
 
     #[test]

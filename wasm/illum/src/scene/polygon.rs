@@ -121,7 +121,8 @@ pub struct PolygonScene {
     pub tessellation: Option<u32>,
     pub normals: Normals,
     pub shading: Shading,
-    pub camera: Camera,
+    /// The camera; absent, the mesh kind's own framing ([`PolygonScene::framing`]).
+    pub camera: Option<Camera>,
     pub illumination: Illumination,
     pub cull_back_faces: bool,
 }
@@ -133,7 +134,7 @@ impl Default for PolygonScene {
             tessellation: None,
             normals: Normals::Surface,
             shading: Shading::Phong,
-            camera: Camera::default(),
+            camera: None,
             illumination: Illumination::default(),
             cull_back_faces: true,
         }
@@ -154,7 +155,7 @@ impl Params for PolygonScene {
             ),
             field("normals", choice(&["surface", "averaged"])),
             field("shading", choice(&["flat", "gouraud", "phong", "exact"])),
-            field("camera", Camera::spec()),
+            field("camera", optional(Camera::spec())),
             field("illumination", Illumination::spec()),
             field("cull_back_faces", Kind::Boolean),
         ])
@@ -162,7 +163,7 @@ impl Params for PolygonScene {
 
     /// The tessellation's range depends on the mesh kind; the camera must look somewhere.
     fn check(&self) -> Result<(), Error> {
-        self.camera.check()?;
+        self.camera().check()?;
         let (lo, hi) = self.tessellation_range();
         let n = self.tessellation();
         if n < lo || n > hi {
@@ -176,6 +177,27 @@ impl Params for PolygonScene {
 }
 
 impl PolygonScene {
+    /// The camera in effect: the one given, or the mesh kind's framing.
+    pub fn camera(&self) -> Camera {
+        self.camera.unwrap_or_else(|| Self::framing(self.mesh))
+    }
+
+    /// A camera that frames the mesh kind (the teapot's is [`Camera::default`]).
+    pub fn framing(mesh: MeshKind) -> Camera {
+        let near = |position: [f64; 3]| Camera {
+            position,
+            look_at: [0.0, 0.0, CENTRE_Z],
+            up: [0.0, 0.0, 1.0],
+            fov_deg: 30.0,
+            near: 0.01,
+        };
+        match mesh {
+            MeshKind::Teapot => Camera::default(),
+            MeshKind::Sphere => near([1.2, -7.0, 3.4]),
+            MeshKind::Cylinder => near([1.2, -8.6, 5.2]),
+        }
+    }
+
     /// The accepted tessellations of the mesh kind.
     pub fn tessellation_range(&self) -> (u32, u32) {
         match self.mesh {
@@ -223,7 +245,7 @@ impl PolygonScene {
 
     /// The scene these parameters describe.
     pub fn scene(&self) -> Scene {
-        self.illumination.scene(self.camera, vec![self.object()])
+        self.illumination.scene(self.camera(), vec![self.object()])
     }
 
     pub fn options(&self) -> Options {

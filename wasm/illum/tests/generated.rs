@@ -1,0 +1,89 @@
+//! The front end's copy of the core's types and catalog is generated from the Rust types, never
+//! written by hand: this test renders the TypeScript declarations (ts-rs) and the catalog listing
+//! and fails when the files checked in under `web/src/engine/generated/` differ.
+//! `ILLUM_WRITE_GENERATED=1 cargo test -p illum --test generated` rewrites them.
+
+use illum::catalog::{self, catalog};
+use illum::raster::{gouraud, phong, profile};
+use illum::{image, light, measure, raster, scene, shading, spec};
+use std::path::PathBuf;
+use ts_rs::{Config, TS};
+
+fn decl<T: TS>(cfg: &Config) -> String {
+    format!("export {}", T::decl(cfg))
+}
+
+macro_rules! decls {
+    ($cfg:expr; $($t:ty),* $(,)?) => {
+        vec![$(decl::<$t>($cfg)),*]
+    };
+}
+
+fn typescript() -> String {
+    let cfg = Config::new().with_large_int("number");
+    let cfg = &cfg;
+    let parts = decls![cfg;
+        spec::Kind, spec::Field, spec::Variant,
+        shading::Rgb, shading::Material, shading::Specular,
+        light::Light,
+        raster::Camera, raster::Shading, raster::Options, raster::Stats,
+        gouraud::Vertex, gouraud::Evaluation, gouraud::Pixel, gouraud::EdgeTerms,
+        gouraud::PixelTerms, gouraud::ScanlineTerms, gouraud::Trace, gouraud::Gouraud,
+        phong::NormalVertex, phong::NormalPixel, phong::NormalScanline,
+        profile::Kink, profile::Profile,
+        scene::Skipped, scene::Scene, scene::Object, scene::Normals,
+        scene::polygon::MeshKind, scene::polygon::PolygonMaterial, scene::polygon::Illumination,
+        scene::polygon::PolygonScene,
+        scene::lambert_sphere::LambertSphere, scene::lambert_sphere::LambertWork,
+        scene::lambert_sphere::LambertStats,
+        image::Rows,
+        measure::Point, measure::Curve, measure::Metric,
+        catalog::Screen, catalog::CacheUse, catalog::ExperimentStep, catalog::ExperimentInfo,
+        catalog::EntryInfo, catalog::Listing, catalog::PolygonStats, catalog::ShadingCompare,
+        catalog::MethodStats, catalog::CompareStats, catalog::SceneFile, catalog::SceneFileStats,
+        catalog::GouraudRequest, catalog::NormalsRequest, catalog::ProfileRequest,
+        catalog::LambertLight, catalog::HighlightLight, catalog::LightAnswer,
+    ];
+    let mut out = String::from(
+        "// Generated from the Rust types of the core by `cargo test -p illum --test generated`\n\
+         // (ILLUM_WRITE_GENERATED=1 to rewrite). Do not edit: change the Rust type instead.\n\n",
+    );
+    for p in parts {
+        out += &p;
+        out += "\n\n";
+    }
+    out.trim_end().to_string() + "\n"
+}
+
+fn listing() -> String {
+    serde_json::to_string_pretty(&catalog().listing()).unwrap() + "\n"
+}
+
+fn dir() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../web/src/engine/generated")
+}
+
+fn check(name: &str, want: String) {
+    let path = dir().join(name);
+    if std::env::var_os("ILLUM_WRITE_GENERATED").is_some() {
+        std::fs::create_dir_all(dir()).unwrap();
+        std::fs::write(&path, &want).unwrap();
+        return;
+    }
+    let have = std::fs::read_to_string(&path).unwrap_or_default();
+    assert!(
+        have == want,
+        "{} is not current: run `ILLUM_WRITE_GENERATED=1 cargo test -p illum --test generated` in wasm/",
+        path.display()
+    );
+}
+
+#[test]
+fn typescript_types_are_current() {
+    check("core.ts", typescript());
+}
+
+#[test]
+fn catalog_listing_is_current() {
+    check("catalog.json", listing());
+}

@@ -1,0 +1,389 @@
+// Generated from the Rust types of the core by `cargo test -p illum --test generated`
+// (ILLUM_WRITE_GENERATED=1 to rewrite). Do not edit: change the Rust type instead.
+
+export type Kind = { "kind": "number", min: number, max: number, exclusive_min?: boolean, } | { "kind": "integer", min: number, max: number, } | { "kind": "boolean" } | { "kind": "choice", options: Array<string>, } | { "kind": "text", max_len: number, } | { "kind": "vector", len: number, min: number, max: number, nonzero?: boolean, } | { "kind": "colour", min: number, max: number, } | { "kind": "numbers", max_len: number, min: number, max: number, integer?: boolean, } | { "kind": "object", fields: Array<Field>, } | { "kind": "list", item: Kind, max_len: number, } | { "kind": "map", value: Kind, max_len: number, } | { "kind": "tagged", tag: string, variants: Array<Variant>, } | { "kind": "optional", inner: Kind, };
+
+export type Field = { name: string, 
+/**
+ * The field must be given (it has no default).
+ */
+required?: boolean, } & ({ "kind": "number", min: number, max: number, exclusive_min?: boolean, } | { "kind": "integer", min: number, max: number, } | { "kind": "boolean" } | { "kind": "choice", options: Array<string>, } | { "kind": "text", max_len: number, } | { "kind": "vector", len: number, min: number, max: number, nonzero?: boolean, } | { "kind": "colour", min: number, max: number, } | { "kind": "numbers", max_len: number, min: number, max: number, integer?: boolean, } | { "kind": "object", fields: Array<Field>, } | { "kind": "list", item: Kind, max_len: number, } | { "kind": "map", value: Kind, max_len: number, } | { "kind": "tagged", tag: string, variants: Array<Variant>, } | { "kind": "optional", inner: Kind, });
+
+export type Variant = { name: string, fields: Array<Field>, };
+
+export type Rgb = number | [number, number, number];
+
+export type Material = { ka: Rgb, kd: Rgb, ks: Rgb, ns: number, kr: Rgb, kt: Rgb, eta: number, };
+
+export type Specular = "blinn" | "phong";
+
+export type Light = { "type": "directional", direction: [number, number, number], intensity: Rgb, } | { "type": "point", position: [number, number, number], intensity: Rgb, };
+
+export type Camera = { position: [number, number, number], look_at: [number, number, number], up: [number, number, number], fov_deg: number, near: number, };
+
+export type Shading = "flat" | "gouraud" | "phong" | "exact";
+
+export type Options = { 
+/**
+ * Skip triangles whose front faces away from the camera. When off they are drawn with their
+ * normals as they are, so a light in front of the camera leaves them at the ambient level.
+ */
+cull_back_faces: boolean, };
+
+export type RasterStats = { triangles: number, 
+/**
+ * Zero-area triangles (in view space), skipped.
+ */
+degenerate: number, back_facing_culled: number, 
+/**
+ * Triangles entirely behind the near plane, skipped.
+ */
+behind_near: number, 
+/**
+ * Triangles cut by the near plane.
+ */
+near_clipped: number, 
+/**
+ * Pixel centres covered (before the depth test).
+ */
+fragments: number, depth_rejected: number, 
+/**
+ * Evaluations of the illumination model per polygon (flat), vertex (Gouraud) and pixel
+ * (Phong, exact).
+ */
+polygon_shadings: number, vertex_shadings: number, pixel_shadings: number, };
+
+export type GouraudVertex = { x: number, y: number, i: number, };
+
+export type Evaluation = "direct" | "incremental";
+
+export type GouraudPixel = { x: number, y: number, i: number, };
+
+export type EdgeTerms = { 
+/**
+ * Vertex indices (into [`Trace::vertices`]) of endpoints 1 and 2.
+ */
+edge: [number, number], y1: number, y2: number, i1: number, i2: number, 
+/**
+ * `(y_s − y_2)/(y_1 − y_2)`, the weight of `I_1`.
+ */
+w1: number, 
+/**
+ * `(y_1 − y_s)/(y_1 − y_2)`, the weight of `I_2`.
+ */
+w2: number, 
+/**
+ * The crossing `x_4` (or `x_5`).
+ */
+x: number, 
+/**
+ * The intensity used: `w1·I1 + w2·I2` (direct) or the previous scanline's value plus
+ * `delta_i` (incremental, when `stepped`).
+ */
+i: number, 
+/**
+ * The direct value `w1·I1 + w2·I2`, for comparison.
+ */
+i_direct: number, 
+/**
+ * The per-scanline increment `ΔI = (I_1 − I_2)/(y_1 − y_2)` (y growing downwards).
+ */
+delta_i: number, 
+/**
+ * True when `i` was stepped from the previous scanline rather than computed directly.
+ */
+stepped: boolean, };
+
+export type PixelTerms = { x: number, 
+/**
+ * The pixel centre `x_p = x + ½`.
+ */
+xp: number, 
+/**
+ * `(x_5 − x_p)/(x_5 − x_4)`, the weight of `I_4`.
+ */
+w4: number, 
+/**
+ * `(x_p − x_4)/(x_5 − x_4)`, the weight of `I_5`.
+ */
+w5: number, 
+/**
+ * The intensity written (direct or incremental).
+ */
+i: number, 
+/**
+ * The direct `w4·I4 + w5·I5` (from the direct `I_4`, `I_5`), for comparison.
+ */
+i_direct: number, 
+/**
+ * The largest `|incremental − direct|` of every edge value and pixel computed so far, this
+ * pixel included (0 for direct evaluation).
+ */
+worst_so_far: number, };
+
+export type ScanlineTerms = { row: number, 
+/**
+ * The scanline's centre `y_s = row + ½` (the slide's `y_4 = y_5`).
+ */
+ys: number, 
+/**
+ * Left crossing, point 4.
+ */
+i4: EdgeTerms, 
+/**
+ * Right crossing, point 5.
+ */
+i5: EdgeTerms, 
+/**
+ * `ΔI_p = (I_5 − I_4)/(x_5 − x_4)`, the per-pixel increment (0 when `x_5 = x_4`).
+ */
+delta_ip: number, 
+/**
+ * The largest `|incremental − direct|` so far, after this scanline's `I_4` and `I_5`.
+ */
+worst_so_far: number, 
+/**
+ * The covered pixels, left to right (possibly none).
+ */
+pixels: Array<PixelTerms>, };
+
+export type GouraudTrace = { evaluation: Evaluation, vertices: [GouraudVertex, GouraudVertex, GouraudVertex], scanlines: Array<ScanlineTerms>, };
+
+export type Gouraud = { 
+/**
+ * Covered pixels in scanline order (top to bottom, left to right).
+ */
+pixels: Array<GouraudPixel>, 
+/**
+ * Guaranteed bound on `|I_incremental − I_direct|` over all pixels (see
+ * [`incremental_bound`]); 0 for direct evaluation.
+ */
+bound: number, 
+/**
+ * The step trace, when asked for.
+ */
+trace: GouraudTrace | null, };
+
+export type NormalVertex = { x: number, y: number, n: [number, number, number], };
+
+export type NormalPixel = { x: number, xp: number, 
+/**
+ * `(x_5 − x_p)/(x_5 − x_4) · N_4 + (x_p − x_4)/(x_5 − x_4) · N_5`.
+ */
+n: [number, number, number], 
+/**
+ * `|N|`: below 1 between unit vertex normals that differ, the reason for renormalising.
+ */
+length: number, 
+/**
+ * `N/|N|` (zero when `N` is zero: opposite normals that cancel).
+ */
+unit: [number, number, number], 
+/**
+ * `|N/|N||`: 1 after renormalising, 0 where the normals cancelled.
+ */
+unit_length: number, 
+/**
+ * The model with `unit` (ambient only where `unit` is zero); for a coloured illumination
+ * its luminance.
+ */
+i: number, };
+
+export type NormalScanline = { row: number, ys: number, x4: number, x5: number, 
+/**
+ * Vertex indices of the edges crossed at points 4 and 5 (upper endpoint first).
+ */
+edge4: [number, number], edge5: [number, number], n4: [number, number, number], n5: [number, number, number], pixels: Array<NormalPixel>, };
+
+export type Kink = { 
+/**
+ * Screen x of the kink (pixel-centre coordinates: column `k` is at `k + ½`).
+ */
+x: number, 
+/**
+ * The slope after the kink minus the slope before it, in intensity per pixel.
+ */
+jump: number, };
+
+export type Profile = { row: number, width: number, 
+/**
+ * `I(x)` per column, `None` where nothing was drawn.
+ */
+intensity: Array<number | null>, 
+/**
+ * `dI/dx` per column, `None` where nothing was drawn (see [`scanline`] for the stencil).
+ */
+derivative: Array<number | null>, 
+/**
+ * The covered runs `[begin, end)` of the row, left to right.
+ */
+spans: Array<[number, number]>, 
+/**
+ * The slope jumps, left to right.
+ */
+kinks: Array<Kink>, };
+
+export type Skipped = { pass: string, reason: string, };
+
+export type Scene = { camera: Camera, 
+/**
+ * The ambient intensity `I_a` (grey or RGB).
+ */
+ambient: Rgb, 
+/**
+ * The specular term of the model: `blinn` (N·H)^n_s or `phong` (V·R)^n_s.
+ */
+specular: Specular, lights: Array<Light>, materials: { [key in string]: Material }, objects: Array<Object>, };
+
+export type Object = { "type": "sphere", center: [number, number, number], radius: number, material: string, tessellation: number, normals: Normals, } | { "type": "mesh", positions: Array<number>, indices: Array<number>, material: string, } | { "type": "teapot", tessellation: number, normals: Normals, material: string, } | { "type": "cylinder", base: [number, number, number], radius: number, height: number, tessellation: number, caps: boolean, normals: Normals, material: string, };
+
+export type Normals = "surface" | "averaged";
+
+export type MeshKind = "teapot" | "sphere" | "cylinder";
+
+export type PolygonMaterial = { ka: Rgb, kd: Rgb, ks: Rgb, 
+/**
+ * The specular exponent n.
+ */
+ns: number, };
+
+export type Illumination = { 
+/**
+ * The ambient intensity `I_a`.
+ */
+ia: Rgb, material: PolygonMaterial, lights: Array<Light>, };
+
+export type PolygonScene = { mesh: MeshKind, 
+/**
+ * Teapot: quads per patch side (1 ..= 64, default 10 → 6,320 triangles). Sphere: slices
+ * (3 ..= 1024, stacks = slices/2, default 16). Cylinder: segments (3 ..= 1024, default 16).
+ */
+tessellation: number | null, normals: Normals, shading: Shading, 
+/**
+ * The camera; absent, the mesh kind's own framing ([`PolygonScene::framing`]).
+ */
+camera: Camera | null, illumination: Illumination, cull_back_faces: boolean, };
+
+export type LambertSphere = { 
+/**
+ * Ambient reflection coefficient k_a ∈ [0, 1].
+ */
+ka: number, 
+/**
+ * Ambient intensity I_a ∈ [0, 4].
+ */
+ia: number, 
+/**
+ * Diffuse reflection coefficient k_d ∈ [0, 1].
+ */
+kd: number, 
+/**
+ * Light intensity I_l ∈ [0, 4].
+ */
+il: number, 
+/**
+ * Direction from the surface towards the light; any non-zero length.
+ */
+light: [number, number, number], 
+/**
+ * n for n × n samples per pixel, 1 ..= 256.
+ */
+samples: number, };
+
+export type LambertWork = { 
+/**
+ * Samples that hit the sphere and were shaded.
+ */
+shaded_samples: number, 
+/**
+ * Diffuse terms evaluated (0 when the plan skipped the diffuse pass).
+ */
+diffuse_evaluations: number, };
+
+export type LambertStats = { width: number, height: number, samples_per_pixel: number, work: LambertWork, skipped: Array<Skipped>, };
+
+export type Rows = { begin: number, end: number, };
+
+export type Point = { setting: number, 
+/**
+ * Mean wall-clock seconds of one evaluation at this setting.
+ */
+seconds: number, error: number, };
+
+export type Curve = { name: string, knob: string, reference: string, metric: Metric, points: Array<Point>, 
+/**
+ * Least-squares slope of log(error) against log(setting): the observed order of convergence
+ * (negative when the error falls). `None` with fewer than two points of positive error.
+ */
+order: number | null, };
+
+export type Metric = "rmse" | "max_abs" | "relative";
+
+export type Screen = { width: number, height: number, rows?: Rows | null, };
+
+export type CacheUse = { built: number, reused: number, };
+
+export type ExperimentStep = { curve: Curve, done: boolean, };
+
+export type ExperimentInfo = { name: string, knob: string, reference: string, settings: Array<number>, };
+
+export type EntryInfo = { name: string, about: string, defaults: Record<string, unknown>, spec: Kind, images: Array<string>, bands: boolean, };
+
+export type Listing = { scenes: Array<EntryInfo>, traces: Array<EntryInfo>, experiments: Array<ExperimentInfo>, };
+
+export type PolygonStats = { shading: Shading, tessellation: number, 
+/**
+ * Triangles of the mesh.
+ */
+triangles: number, work: RasterStats, skipped: Array<Skipped>, };
+
+export type ShadingCompare = { scene: PolygonScene, methods: Array<Shading>, 
+/**
+ * A difference of `1/gain` shows at full colour.
+ */
+gain: number, };
+
+export type MethodStats = { shading: Shading, 
+/**
+ * Against the exact-normal reference, over the covered pixels
+ * ([`crate::measure::compare::covered_rmse`]).
+ */
+rmse: number, 
+/**
+ * The brightest covered pixel ([`crate::raster::Frame::peak`]).
+ */
+peak: number, ms: number, covered_pixels: number, stats: RasterStats, };
+
+export type CompareStats = { reference_ms: number, 
+/**
+ * The brightest covered pixel of the exact-normal reference.
+ */
+reference_peak: number, triangles: number, methods: Array<MethodStats>, };
+
+export type SceneFile = { scene: Scene, shading: Shading, cull_back_faces: boolean, };
+
+export type SceneFileStats = { shading: Shading, objects: number, 
+/**
+ * Triangles of all tessellations.
+ */
+triangles: number, work: RasterStats, skipped: Array<Skipped>, };
+
+export type GouraudRequest = { tri: [GouraudVertex, GouraudVertex, GouraudVertex], width: number, height: number, evaluation: Evaluation, };
+
+export type NormalsRequest = { tri: [NormalVertex, NormalVertex, NormalVertex], width: number, height: number, illumination: Illumination, };
+
+export type ProfileRequest = { scene: PolygonScene, width: number, height: number, row: number, min_jump: number, };
+
+export type LambertLight = { width: number, height: number, x: number, y: number, };
+
+export type HighlightLight = { scene: PolygonScene, width: number, height: number, x: number, y: number, };
+
+export type LightAnswer = { 
+/**
+ * Whether the pixel shows a surface (otherwise `light` is null: keep the light as it is).
+ */
+hit: boolean, light: [number, number, number] | null, 
+/**
+ * The surface point and its unit normal under the pixel.
+ */
+point: [number, number, number] | null, normal: [number, number, number] | null, };

@@ -1,0 +1,124 @@
+// The widget kit: what every widget needs besides its own picture — the chrome (status line,
+// error box, notice of ignored link parts), engine calls that handle dropped requests, a
+// destroyed widget and crashes, the ready/frame attributes tests and the URL rely on, state
+// restored from a link by the core, and cleanup on destroy.
+
+import { Dropped } from '../engine/client';
+import type { WidgetContext } from './registry';
+
+const CHROME = `<div class="widget-status" data-role="status"></div>
+  <div class="widget-error" data-role="error" role="alert" hidden></div>
+  <div class="widget-notice" data-role="notice" hidden></div>`;
+
+export class Kit {
+  destroyed = false;
+  private cleanups: (() => void)[] = [];
+  private readonly errorBox: HTMLElement;
+  private readonly noticeBox: HTMLElement;
+  private readonly statusBox: HTMLElement;
+
+  /** Fills `root` with `html`; the chrome goes where `html` has `<div data-role="chrome">`, or
+   * at the end. */
+  constructor(
+    readonly root: HTMLElement,
+    readonly ctx: WidgetContext,
+    html: string,
+  ) {
+    root.innerHTML = html.includes('data-role="chrome"')
+      ? html.replace(/<div data-role="chrome"><\/div>/, `<div class="widget-chrome">${CHROME}</div>`)
+      : `${html}<div class="widget-chrome">${CHROME}</div>`;
+    this.errorBox = this.q('error');
+    this.noticeBox = this.q('notice');
+    this.statusBox = this.q('status');
+    this.onDestroy(ctx.engine.onCrash((msg) => this.showError(`${msg} — the engine was restarted; change any control to continue.`)));
+  }
+
+  q<T extends HTMLElement = HTMLElement>(role: string): T {
+    const el = this.root.querySelector<T>(`[data-role="${role}"]`);
+    if (!el) throw new Error(`widget ${this.root.dataset.widget}: no element [data-role=${role}]`);
+    return el;
+  }
+
+  status(text: string) {
+    this.statusBox.textContent = text;
+  }
+
+  showError(msg: string | null) {
+    this.errorBox.hidden = msg === null;
+    this.errorBox.textContent = msg ?? '';
+    this.root.dataset.error = msg ?? '';
+  }
+
+  /** Shows which parts of the link's state were not accepted (nothing when there were none). */
+  showProblems(problems: string[]) {
+    this.noticeBox.hidden = problems.length === 0;
+    this.noticeBox.textContent = problems.length ? `Ignored part of the link: ${problems.join('; ')}.` : '';
+  }
+
+  /** Awaits an engine call of this widget: its value, or null when it was dropped (a newer
+   * request replaced it), when the widget is gone, or when it failed — then the error is shown
+   * and the widget still counts as ready, so nothing waits for it forever. */
+  async call<T>(p: Promise<T>): Promise<T | null> {
+    try {
+      const v = await p;
+      if (this.destroyed) return null;
+      this.showError(null);
+      return v;
+    } catch (e) {
+      if (e instanceof Dropped || this.destroyed) return null;
+      this.showError(e instanceof Error ? e.message : String(e));
+      this.root.dataset.ready = 'true';
+      return null;
+    }
+  }
+
+  /** Marks a frame on screen: its time, the state it shows, and readiness after the first. */
+  frame(ms: number, state: unknown) {
+    // Milliseconds since navigation when the first frame landed (read by `npm run bench`).
+    if (this.root.dataset.ready !== 'true') this.root.dataset.firstReadyMs = performance.now().toFixed(1);
+    this.root.dataset.frameMs = ms.toFixed(2);
+    this.root.dataset.state = JSON.stringify(state);
+    this.root.dataset.ready = 'true';
+  }
+
+  /** Reports a state change worth sharing (the deck writes it into the URL). */
+  report(state: unknown) {
+    this.ctx.onStateChange(state);
+  }
+
+  /** Restores the link's state of catalog entry `entry` through the core: the fields the core
+   * accepts are kept, the rest fall back to the defaults and are shown as ignored. Fields named
+   * in `own` belong to the widget, not to the entry; they are returned untouched in `own`. */
+  async restore<P = Record<string, unknown>>(
+    entry: string,
+    own: string[] = [],
+  ): Promise<{ params: P; own: Record<string, unknown>; problems: string[] }> {
+    const raw = this.ctx.initialState;
+    const mine: Record<string, unknown> = {};
+    let core: unknown = raw;
+    if (raw && typeof raw === 'object' && !Array.isArray(raw)) {
+      const rest: Record<string, unknown> = {};
+      for (const [k, v] of Object.entries(raw)) (own.includes(k) ? mine : rest)[k] = v;
+      core = rest;
+    }
+    const s = await this.ctx.engine.sanitize<P>(entry, raw === undefined ? null : core);
+    return { params: s.value, own: mine, problems: s.problems };
+  }
+
+  /** A timer cleared when the widget is destroyed. */
+  later(fn: () => void, ms: number): () => void {
+    const t = window.setTimeout(fn, ms);
+    const cancel = () => window.clearTimeout(t);
+    this.onDestroy(cancel);
+    return cancel;
+  }
+
+  onDestroy(fn: () => void) {
+    this.cleanups.push(fn);
+  }
+
+  destroy() {
+    this.destroyed = true;
+    for (const f of this.cleanups.splice(0)) f();
+  }
+}

@@ -1,0 +1,143 @@
+// Plots through uPlot, behind one small interface: several series on shared axes (linear or
+// logarithmic), lines or steps, a ring around a marked point (the current setting of an
+// error-against-run-time curve), and uPlot's cursor readout. Series may have different x values:
+// they are merged onto one x axis and each series spans the gaps between its own points.
+
+import uPlot from 'uplot';
+import 'uplot/dist/uPlot.min.css';
+
+export interface Series {
+  label: string;
+  colour: string;
+  x: number[];
+  y: (number | null)[];
+  /** Draw as a staircase (a derivative, a piecewise-constant profile). */
+  stepped?: boolean;
+  /** Show a dot at every point. */
+  points?: boolean;
+  /** Index (into x/y) of the point to ring. */
+  mark?: number;
+}
+
+export interface Axis {
+  label: string;
+  log?: boolean;
+  /** Fixed range; otherwise from the data. */
+  range?: [number, number];
+}
+
+export interface PlotOptions {
+  x: Axis;
+  y: Axis;
+  height?: number;
+}
+
+const INK = '#c9ccd3';
+const GRID = 'rgba(201, 204, 211, 0.15)';
+
+/** Merges the series onto one sorted x axis: `[xs, ys₀, ys₁, …]` with null where a series has no
+ * point (uPlot's aligned data). Non-finite values, and values ≤ 0 on a log axis, become null. */
+export function align(series: Series[], logX = false, logY = false): (number | null)[][] {
+  const ok = (v: number | null, log: boolean): v is number => v !== null && Number.isFinite(v) && (!log || v > 0);
+  const xs = [...new Set(series.flatMap((s) => s.x.filter((x) => ok(x, logX))))].sort((a, b) => a - b);
+  const at = new Map(xs.map((x, i) => [x, i]));
+  const out: (number | null)[][] = [xs];
+  for (const s of series) {
+    const ys: (number | null)[] = new Array(xs.length).fill(null);
+    s.x.forEach((x, i) => {
+      const k = at.get(x);
+      const y = s.y[i];
+      if (k !== undefined && ok(y, logY)) ys[k] = y;
+    });
+    out.push(ys);
+  }
+  return out;
+}
+
+export class Plot {
+  private u: uPlot | null = null;
+  private series: Series[] = [];
+  private shape = '';
+  private readonly resize: ResizeObserver;
+
+  constructor(
+    private readonly container: HTMLElement,
+    private readonly options: PlotOptions,
+  ) {
+    this.resize = new ResizeObserver(() => this.u?.setSize(this.size()));
+    this.resize.observe(container);
+  }
+
+  private size() {
+    return { width: Math.max(160, this.container.clientWidth || 260), height: this.options.height ?? 150 };
+  }
+
+  /** Shows `series`; the plot is rebuilt only when the set of series changes. */
+  set(series: Series[]) {
+    this.series = series;
+    const { x, y } = this.options;
+    const data = align(series, x.log, y.log) as uPlot.AlignedData;
+    const shape = series.map((s) => `${s.label}|${s.colour}|${s.stepped}|${s.points}`).join(';');
+    if (this.u && shape === this.shape) {
+      this.u.setData(data);
+      return;
+    }
+    this.shape = shape;
+    this.u?.destroy();
+    const scale = (a: Axis): uPlot.Scale => ({
+      time: false,
+      distr: a.log ? 3 : 1,
+      ...(a.range ? { range: a.range } : {}),
+    });
+    const axis = (a: Axis): uPlot.Axis => ({ label: a.label, stroke: INK, grid: { stroke: GRID }, ticks: { stroke: GRID }, size: 40, labelSize: 14 });
+    this.u = new uPlot(
+      {
+        ...this.size(),
+        scales: { x: scale(x), y: scale(y) },
+        axes: [axis(x), axis(y)],
+        legend: { show: true, live: true },
+        cursor: { drag: { x: false, y: false } },
+        series: [
+          { label: x.label },
+          ...series.map((s) => ({
+            label: s.label,
+            stroke: s.colour,
+            width: 1.5,
+            spanGaps: true,
+            points: { show: s.points ?? !s.stepped, size: 5, fill: s.colour },
+            ...(s.stepped ? { paths: uPlot.paths.stepped!({ align: 1 }) } : {}),
+          })),
+        ],
+        hooks: { draw: [(u) => this.drawMarks(u)] },
+      },
+      data,
+      this.container,
+    );
+  }
+
+  /** Rings the marked point of each series. */
+  private drawMarks(u: uPlot) {
+    const g = u.ctx;
+    const dpr = uPlot.pxRatio;
+    for (const s of this.series) {
+      if (s.mark === undefined) continue;
+      const x = s.x[s.mark], y = s.y[s.mark];
+      if (x === undefined || y === null || y === undefined) continue;
+      const px = u.valToPos(x, 'x', true), py = u.valToPos(y, 'y', true);
+      if (!Number.isFinite(px) || !Number.isFinite(py)) continue;
+      g.save();
+      g.strokeStyle = '#5ec8ff';
+      g.lineWidth = 2 * dpr;
+      g.beginPath();
+      g.arc(px, py, 6 * dpr, 0, Math.PI * 2);
+      g.stroke();
+      g.restore();
+    }
+  }
+
+  destroy() {
+    this.resize.disconnect();
+    this.u?.destroy();
+    this.u = null;
+  }
+}

@@ -1,0 +1,30 @@
+// The widget registry and what every widget is: a module that mounts into a root element and
+// renders by asking the engine. Widgets are imported lazily, when their slide is shown.
+
+import type { Engine } from '../engine/client';
+
+export interface WidgetContext {
+  engine: Engine;
+  /** State restored from the URL, or undefined; the widget validates it (through the core). */
+  initialState: unknown;
+  /** Called whenever the state worth sharing changes (the deck writes it into the URL). */
+  onStateChange: (state: unknown) => void;
+}
+
+export interface WidgetInstance {
+  /** The current state as a JSON-able object. */
+  state(): unknown;
+  destroy(): void;
+}
+
+export type MountFn = (root: HTMLElement, ctx: WidgetContext) => WidgetInstance;
+
+/** Widgets by id, each imported lazily when its slide is shown. */
+export const registry: Record<string, () => Promise<{ mount: MountFn }>> = {
+  'lambert-sphere': () => import('../widgets/lambert-sphere'),
+  'shading-compare': () => import('../widgets/shading-compare'),
+  'gouraud-highlight': () => import('../widgets/gouraud-highlight'),
+  'phong-normals': () => import('../widgets/phong-normals'),
+  'gouraud-stepper': () => import('../widgets/gouraud-stepper'),
+  'mach-bands': () => import('../widgets/mach-bands'),
+};
