@@ -2,6 +2,9 @@ import { defineConfig } from '@playwright/test';
 
 // Drives Debian's chromium (never a downloaded browser) against the production build in dist/,
 // served from a sub-path by a plain static server.
+// PORT lets two checkouts run their suites side by side.
+const port = Number(process.env.PORT ?? 4173);
+
 export default defineConfig({
   testDir: 'tests',
   testMatch: /.*\.spec\.ts/,
@@ -11,7 +14,7 @@ export default defineConfig({
   reporter: [['list']],
   retries: 0,
   use: {
-    baseURL: 'http://127.0.0.1:4173/some/sub/path/',
+    baseURL: `http://127.0.0.1:${port}/some/sub/path/`,
     viewport: { width: 1280, height: 720 },
     launchOptions: {
       executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
@@ -19,8 +22,8 @@ export default defineConfig({
     },
   },
   webServer: {
-    command: 'node tests/serve.mjs 4173 /some/sub/path/',
-    url: 'http://127.0.0.1:4173/some/sub/path/index.html',
+    command: `node tests/serve.mjs ${port} /some/sub/path/`,
+    url: `http://127.0.0.1:${port}/some/sub/path/index.html`,
     reuseExistingServer: !process.env.CI,
     timeout: 30_000,
   },
