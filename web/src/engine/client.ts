@@ -8,7 +8,8 @@
 
 import listing from './generated/catalog.json';
 import type { Curve, Listing } from './generated/core';
-import type { Band, Image, Reply, RenderReply, Request, RequestMessage, ResponseMessage, Sanitized } from './protocol';
+import { mergeStats, splitRows } from './bands';
+import type { Image, Reply, RenderReply, Request, RequestMessage, ResponseMessage, Sanitized } from './protocol';
 
 /** Rejection reason of a request that a newer one on the same channel replaced. */
 export class Dropped extends Error {
@@ -62,27 +63,6 @@ export interface RenderOptions {
   /** Bands to split into: 'auto' (one per worker for large frames of scenes that support it). */
   bands?: number | 'auto';
   onProgress?: (done: number, total: number) => void;
-}
-
-/** Sums the `work` and `cache` counts of the bands' stats; everything else is the same in every
- * band (the core's convention for scenes that render in bands). */
-export function mergeStats(parts: Record<string, unknown>[]): Record<string, unknown> {
-  const out: Record<string, unknown> = { ...parts[0] };
-  for (const key of ['work', 'cache']) {
-    if (typeof parts[0]?.[key] !== 'object' || parts[0][key] === null) continue;
-    const sum: Record<string, number> = {};
-    for (const p of parts) {
-      for (const [k, v] of Object.entries(p[key] as Record<string, number>)) sum[k] = (sum[k] ?? 0) + v;
-    }
-    out[key] = sum;
-  }
-  return out;
-}
-
-/** `count` bands of `height` rows, as equal as can be, top to bottom. */
-export function splitRows(height: number, count: number): Band[] {
-  const n = Math.max(1, Math.min(count, height));
-  return Array.from({ length: n }, (_, k) => [Math.round((k * height) / n), Math.round(((k + 1) * height) / n)] as Band);
 }
 
 /** Frames smaller than this many pixels are not worth splitting. */

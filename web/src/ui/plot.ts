@@ -5,19 +5,9 @@
 
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
+import { align, type Series } from './plot-data';
 
-export interface Series {
-  label: string;
-  colour: string;
-  x: number[];
-  y: (number | null)[];
-  /** Draw as a staircase (a derivative, a piecewise-constant profile). */
-  stepped?: boolean;
-  /** Show a dot at every point. */
-  points?: boolean;
-  /** Index (into x/y) of the point to ring. */
-  mark?: number;
-}
+export type { Series };
 
 export interface Axis {
   label: string;
@@ -34,25 +24,6 @@ export interface PlotOptions {
 
 const INK = '#c9ccd3';
 const GRID = 'rgba(201, 204, 211, 0.15)';
-
-/** Merges the series onto one sorted x axis: `[xs, ys₀, ys₁, …]` with null where a series has no
- * point (uPlot's aligned data). Non-finite values, and values ≤ 0 on a log axis, become null. */
-export function align(series: Series[], logX = false, logY = false): (number | null)[][] {
-  const ok = (v: number | null, log: boolean): v is number => v !== null && Number.isFinite(v) && (!log || v > 0);
-  const xs = [...new Set(series.flatMap((s) => s.x.filter((x) => ok(x, logX))))].sort((a, b) => a - b);
-  const at = new Map(xs.map((x, i) => [x, i]));
-  const out: (number | null)[][] = [xs];
-  for (const s of series) {
-    const ys: (number | null)[] = new Array(xs.length).fill(null);
-    s.x.forEach((x, i) => {
-      const k = at.get(x);
-      const y = s.y[i];
-      if (k !== undefined && ok(y, logY)) ys[k] = y;
-    });
-    out.push(ys);
-  }
-  return out;
-}
 
 export class Plot {
   private u: uPlot | null = null;
