@@ -104,12 +104,34 @@ impl RgbaImage {
     }
 }
 
-/// Maps [0, 1] to [0, 255] with rounding; values outside are clamped and NaN becomes 0.
+/// Maps [0, 1] to [0, 255] with rounding; values outside are clamped and NaN becomes 0
+/// (`max` returns the other operand for NaN, and the float-to-int cast saturates).
+#[inline]
 pub fn to_byte(v: f32) -> u8 {
-    if v.is_nan() {
-        return 0;
+    let x = v.max(0.0).min(1.0) * 255.0 + 0.5;
+    // SAFETY: `x` lies in [0.5, 255.5]: `max` turns NaN into 0 and the clamp bounds the rest,
+    // so truncating it to u8 is exact. (The checked `as` cast costs as much again as the rest
+    // of the conversion, and every renderer converts every channel of every frame.)
+    unsafe { x.min(255.0).to_int_unchecked::<u8>() }
+}
+
+/// Row-major RGB values (each channel clamped to [0, 1]) as opaque pixels of a `width × height`
+/// image; missing values stay black. The per-frame conversion of every renderer, so it runs over
+/// the pixels in one pass.
+pub fn from_rgb<T: AsRef<[f32; 3]>>(width: u32, height: u32, values: &[T]) -> RgbaImage {
+    let mut img = RgbaImage::new(width, height);
+    for (px, v) in img.pixels.chunks_exact_mut(4).zip(values) {
+        let v = v.as_ref();
+        px[0] = to_byte(v[0]);
+        px[1] = to_byte(v[1]);
+        px[2] = to_byte(v[2]);
+        px[3] = 255;
     }
-    (v.clamp(0.0, 1.0) * 255.0 + 0.5) as u8
+    let done = values.len().min(img.pixels.len() / 4);
+    for px in img.pixels[done * 4..].chunks_exact_mut(4) {
+        px[3] = 255;
+    }
+    img
 }
 
 #[cfg(test)]
@@ -123,5 +145,19 @@ mod tests {
         assert_eq!(to_byte(2.0), 255);
         assert_eq!(to_byte(0.5), 128);
         assert_eq!(to_byte(f32::INFINITY), 255);
+        assert_eq!(to_byte(f32::NEG_INFINITY), 0);
+        assert_eq!(to_byte(0.998), 254);
+        let img = from_rgb(
+            2,
+            2,
+            &[
+                glam::Vec3::new(1.0, 0.5, f32::NAN),
+                glam::Vec3::new(-1.0, 2.0, 0.25),
+            ],
+        );
+        assert_eq!(
+            img.pixels,
+            [255, 128, 0, 255, 0, 255, 64, 255, 0, 0, 0, 255, 0, 0, 0, 255]
+        );
     }
 }

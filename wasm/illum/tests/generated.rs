@@ -43,6 +43,7 @@ fn typescript() -> String {
         catalog::MethodStats, catalog::CompareStats, catalog::SceneFile, catalog::SceneFileStats,
         catalog::GouraudRequest, catalog::NormalsRequest, catalog::ProfileRequest,
         catalog::LambertLight, catalog::HighlightLight, catalog::LightAnswer,
+        catalog::TessellationRequest, catalog::MeshData,
     ];
     let mut out = String::from(
         "// Generated from the Rust types of the core by `cargo test -p illum --test generated`\n\

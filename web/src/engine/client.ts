@@ -67,6 +67,9 @@ export interface RenderOptions {
 
 /** Frames smaller than this many pixels are not worth splitting. */
 const SPLIT_PIXELS = 128 * 128;
+/** Bands per worker of a large frame: more bands than workers let a worker that finishes early
+ * take another, so uneven bands (a teapot fills the middle rows) and a busy core even out. */
+const BANDS_PER_WORKER = 2;
 
 export class Engine {
   readonly size: number;
@@ -134,7 +137,7 @@ export class Engine {
     const generation = this.begin(channel);
     const entry = catalog.scenes.find((s) => s.name === scene);
     const want = options.bands ?? 'auto';
-    const count = !entry?.bands ? 1 : want === 'auto' ? (width * height >= SPLIT_PIXELS ? this.size : 1) : want;
+    const count = !entry?.bands ? 1 : want === 'auto' ? (width * height >= SPLIT_PIXELS ? this.size * BANDS_PER_WORKER : 1) : want;
     const bands = splitRows(height, count);
     let done = 0;
     const replies = await Promise.all(

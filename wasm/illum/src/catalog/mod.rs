@@ -16,7 +16,8 @@ pub use scenes::{
 };
 pub use session::{CacheUse, ExperimentStep, Session};
 pub use traces::{
-    GouraudRequest, HighlightLight, LambertLight, LightAnswer, NormalsRequest, ProfileRequest,
+    GouraudRequest, HighlightLight, LambertLight, LightAnswer, MeshData, NormalsRequest,
+    ProfileRequest, TessellationRequest,
 };
 
 use crate::error::Error;

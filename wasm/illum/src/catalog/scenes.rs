@@ -4,7 +4,7 @@ use super::{Rendered, SceneEntry, Screen, Session};
 use crate::error::Error;
 use crate::geometry::Mesh;
 use crate::measure::compare::compare_frames;
-use crate::raster::{render_meshes, Options};
+use crate::raster::{draw_scene, render_meshes, Options, Renderer};
 use crate::raster::{Shading, Stats};
 use crate::scene::lambert_sphere::{self, LambertSphere};
 use crate::scene::polygon::PolygonScene;
@@ -12,6 +12,7 @@ use crate::scene::{Object, Scene, Skipped};
 use crate::spec::{choice, field, list, number, object, Kind, Params};
 use serde::{Deserialize, Serialize};
 use serde_json::{json, Value};
+use std::cell::RefCell;
 use std::rc::Rc;
 
 pub(super) fn all() -> Vec<SceneEntry> {
@@ -86,18 +87,32 @@ pub struct PolygonStats {
     pub skipped: Vec<Skipped>,
 }
 
-fn polygon(session: &mut Session, p: PolygonScene, screen: &Screen) -> Result<Rendered, Error> {
+/// A renderer for `screen` kept in the session, so that frame after frame reuses its buffers.
+fn renderer_for(session: &mut Session, screen: &Screen) -> Result<Rc<RefCell<Renderer>>, Error> {
     let rows = screen.rows()?;
+    let key = format!(
+        "renderer:{}x{}:{}-{}",
+        screen.width, screen.height, rows.begin, rows.end
+    );
+    session.cached(&key, || {
+        Renderer::new(screen.width, screen.height, rows).map(RefCell::new)
+    })
+}
+
+fn polygon(session: &mut Session, p: PolygonScene, screen: &Screen) -> Result<Rendered, Error> {
+    crate::spec::validate(&p)?;
     let mesh = mesh_of(session, &p.object())?;
-    let frame = p.render_mesh(&mesh, p.shading, screen.width, screen.height, rows)?;
+    let renderer = renderer_for(session, screen)?;
+    let mut r = renderer.borrow_mut();
+    let (work, skipped) = draw_scene(&mut r, &p.scene(), &[&mesh], p.shading, &p.options())?;
     Ok(Rendered {
-        images: vec![frame.to_image()],
+        images: vec![r.to_image()],
         stats: stats_value(&PolygonStats {
             shading: p.shading,
             tessellation: p.tessellation(),
             triangles: mesh.triangles.len() as u64,
-            work: frame.stats,
-            skipped: frame.skipped,
+            work,
+            skipped,
         })?,
     })
 }

@@ -61,7 +61,8 @@ fn the_session_keeps_the_mesh_while_the_light_moves() {
     let a = s
         .render("polygon-scene", r#"{"tessellation": 3}"#, &screen)
         .unwrap();
-    assert_eq!(a.stats["cache"], json!({"built": 1, "reused": 0}));
+    // The mesh and the renderer's buffers.
+    assert_eq!(a.stats["cache"], json!({"built": 2, "reused": 0}));
     let b = s
         .render(
             "polygon-scene",
@@ -69,12 +70,12 @@ fn the_session_keeps_the_mesh_while_the_light_moves() {
             &screen,
         )
         .unwrap();
-    assert_eq!(b.stats["cache"], json!({"built": 0, "reused": 1}));
+    assert_eq!(b.stats["cache"], json!({"built": 0, "reused": 2}));
     assert_ne!(a.images[0], b.images[0]);
     let c = s
         .render("polygon-scene", r#"{"tessellation": 4}"#, &screen)
         .unwrap();
-    assert_eq!(c.stats["cache"], json!({"built": 1, "reused": 0}));
+    assert_eq!(c.stats["cache"], json!({"built": 1, "reused": 1}));
 }
 
 #[test]

@@ -35,6 +35,11 @@ pub(super) fn all() -> Vec<TraceEntry> {
             "query: the light direction that puts the polygon scene's highlight under a pixel, L = 2(N·V)N − V",
             highlight_light,
         ),
+        TraceEntry::new::<TessellationRequest, _>(
+            "tessellation",
+            "query: the triangle mesh the polygon renderer draws for the polygon scene (for peers and exports)",
+            tessellation,
+        ),
         TraceEntry::new::<ProfileRequest, _>(
             "scanline-profile",
             "the intensity profile of one scanline of the polygon scene, its derivative and its kinks (Mach bands)",
@@ -363,5 +368,43 @@ fn highlight_light(session: &mut Session, p: HighlightLight) -> Result<LightAnsw
                 normal: Some(dir(n)),
             }
         }
+    })
+}
+
+/// The parameters of the `tessellation` query.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default, ts_rs::TS)]
+#[serde(default, deny_unknown_fields)]
+pub struct TessellationRequest {
+    pub scene: PolygonScene,
+}
+
+impl Params for TessellationRequest {
+    fn spec() -> Kind {
+        object(vec![field("scene", PolygonScene::spec())])
+    }
+
+    fn check(&self) -> Result<(), Error> {
+        self.scene.check()
+    }
+}
+
+/// A triangle mesh as flat lists: x, y, z per vertex, the unit vertex normals, and three vertex
+/// indices per triangle (counter-clockwise from the front).
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
+pub struct MeshData {
+    pub positions: Vec<f32>,
+    pub normals: Vec<f32>,
+    pub indices: Vec<u32>,
+}
+
+fn tessellation(session: &mut Session, p: TessellationRequest) -> Result<MeshData, Error> {
+    let object = p.scene.object();
+    let mesh = session.cached(&format!("mesh:{}", object.mesh_key()), || {
+        object.tessellate()
+    })?;
+    Ok(MeshData {
+        positions: mesh.positions.iter().flat_map(|v| v.to_array()).collect(),
+        normals: mesh.normals.iter().flat_map(|v| v.to_array()).collect(),
+        indices: mesh.triangles.iter().flatten().copied().collect(),
     })
 }

@@ -19,5 +19,5 @@ pub mod scanline;
 
 pub use camera::{Camera, Projection};
 pub use renderer::{
-    probe_surface, render, render_meshes, Frame, Options, Renderer, Shading, Stats,
+    draw_scene, probe_surface, render, render_meshes, Frame, Options, Renderer, Shading, Stats,
 };

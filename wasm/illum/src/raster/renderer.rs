@@ -168,9 +168,34 @@ impl Target<'_> {
     fn fill<const N: usize>(
         &mut self,
         tri: [ClipVertex<N>; 3],
+        screen: [Option<(DVec2, f32)>; 3],
         shade: &mut impl FnMut(u32, &[f32; N]) -> Vec3,
     ) {
         let first = self.rows.is_first() as u64;
+        // The common case: the triangle lies in front of the near plane, so its vertices'
+        // projections (computed once per vertex) are its screen triangle — the same numbers the
+        // clipping path below would compute. A triangle entirely above or below this band of
+        // rows has nothing to draw here.
+        if let [Some(a), Some(b), Some(c)] = screen {
+            let (lo, hi) = (a.0.y.min(b.0.y).min(c.0.y), a.0.y.max(b.0.y).max(c.0.y));
+            if hi < self.rows.begin as f64 || lo > self.rows.end as f64 {
+                return;
+            }
+            let with_depth = |(p, depth): (DVec2, f32), v: &ClipVertex<N>| {
+                let mut attr = v.attr;
+                attr[0] = depth;
+                (p, attr)
+            };
+            self.fill_screen(
+                [
+                    with_depth(a, &tri[0]),
+                    with_depth(b, &tri[1]),
+                    with_depth(c, &tri[2]),
+                ],
+                shade,
+            );
+            return;
+        }
         let (n, poly) = clip_near(&tri, self.proj.near);
         if n == 0 {
             self.stats.behind_near += first;
@@ -320,6 +345,15 @@ impl Renderer {
         let eye = camera.eye();
         let first = self.rows.is_first() as u64;
         let view: Vec<Vec3> = mesh.positions.iter().map(|&p| proj.to_view(p)).collect();
+        let screen: Vec<Option<(DVec2, f32)>> = view
+            .iter()
+            .map(|&v| {
+                (v.z <= -proj.near).then(|| {
+                    let (x, y, depth) = proj.to_screen(v);
+                    (DVec2::new(x, y), depth)
+                })
+            })
+            .collect();
         let mut stats = Stats {
             triangles: mesh.triangles.len() as u64 * first,
             ..Stats::default()
@@ -378,7 +412,7 @@ impl Renderer {
                         view: view[i],
                         attr: [0.0],
                     });
-                    target.fill(v, &mut |_, _: &[f32; 1]| i_flat);
+                    target.fill(v, idx.map(|i| screen[i]), &mut |_, _: &[f32; 1]| i_flat);
                 }
                 Shading::Gouraud => {
                     let v = idx.map(|i| {
@@ -388,7 +422,9 @@ impl Renderer {
                             attr: [0.0, c.x, c.y, c.z],
                         }
                     });
-                    target.fill(v, &mut |_, a: &[f32; 4]| Vec3::new(a[1], a[2], a[3]));
+                    target.fill(v, idx.map(|i| screen[i]), &mut |_, a: &[f32; 4]| {
+                        Vec3::new(a[1], a[2], a[3])
+                    });
                 }
                 Shading::Phong => {
                     let v = idx.map(|i| {
@@ -398,7 +434,7 @@ impl Renderer {
                             attr: [0.0, p.x, p.y, p.z, n.x, n.y, n.z],
                         }
                     });
-                    target.fill(v, &mut |_, a: &[f32; 7]| {
+                    target.fill(v, idx.map(|i| screen[i]), &mut |_, a: &[f32; 7]| {
                         pixel_shadings += 1;
                         let n = Vec3::new(a[4], a[5], a[6]);
                         // Opposite vertex normals can cancel; the model then uses the face.
@@ -419,7 +455,7 @@ impl Renderer {
                             attr: [0.0, p.x, p.y, p.z, uv.x, uv.y],
                         }
                     });
-                    target.fill(v, &mut |x, a: &[f32; 6]| {
+                    target.fill(v, idx.map(|i| screen[i]), &mut |x, a: &[f32; 6]| {
                         pixel_shadings += 1;
                         let n = mesh
                             .surface
@@ -497,15 +533,7 @@ impl std::ops::AddAssign for Stats {
 /// Row-major RGB intensities as pixels (each channel clamped to [0, 1]); missing values stay
 /// black.
 pub fn rgb_image(width: u32, height: u32, values: &[Vec3]) -> RgbaImage {
-    let mut img = RgbaImage::new(width, height);
-    for (k, &v) in values
-        .iter()
-        .take(width as usize * height as usize)
-        .enumerate()
-    {
-        img.set_rgb(k as u32 % width, k as u32 / width, v.to_array());
-    }
-    img
+    crate::image::from_rgb(width, height, values)
 }
 
 /// One rendered frame (or one band of rows of it): RGB intensities, coverage, the work done and
@@ -543,19 +571,17 @@ impl Frame {
     }
 }
 
-/// Renders the objects of `scene`, each object `k` from its tessellation `meshes[k]` (kept by the
-/// caller between frames; see [`crate::scene::Object::tessellate`]), into the band `rows` of a
-/// `width × height` screen, obeying the scene's plan.
-#[allow(clippy::too_many_arguments)]
-pub fn render_meshes(
+/// Draws the objects of `scene`, object `k` from its tessellation `meshes[k]` (kept by the caller
+/// between frames; see [`crate::scene::Object::tessellate`]), into `renderer` (cleared first),
+/// obeying the scene's plan; returns the work and what the plan skipped. An interactive caller
+/// keeps the renderer, so its buffers are not reallocated every frame.
+pub fn draw_scene(
+    renderer: &mut Renderer,
     scene: &Scene,
     meshes: &[&Mesh],
     shading: Shading,
     options: &Options,
-    width: u32,
-    height: u32,
-    rows: Rows,
-) -> Result<Frame, Error> {
+) -> Result<(Stats, Vec<Skipped>), Error> {
     if meshes.len() != scene.objects.len() {
         return Err(Error::Invalid(format!(
             "{} meshes for {} objects",
@@ -565,12 +591,28 @@ pub fn render_meshes(
     }
     let plan = plan(scene);
     let lighting = plan.lighting::<Vec3>(scene);
-    let mut r = Renderer::new(width, height, rows)?;
+    renderer.clear();
     let mut stats = Stats::default();
     for (k, mesh) in meshes.iter().enumerate() {
         let material = scene.material_of(k).coefficients::<Vec3>();
-        stats += r.draw(mesh, &material, &scene.camera, &lighting, shading, options)?;
+        stats += renderer.draw(mesh, &material, &scene.camera, &lighting, shading, options)?;
     }
+    Ok((stats, plan.skipped))
+}
+
+/// [`draw_scene`] into a fresh renderer for the band `rows` of a `width × height` screen, as a
+/// [`Frame`].
+pub fn render_meshes(
+    scene: &Scene,
+    meshes: &[&Mesh],
+    shading: Shading,
+    options: &Options,
+    width: u32,
+    height: u32,
+    rows: Rows,
+) -> Result<Frame, Error> {
+    let mut r = Renderer::new(width, height, rows)?;
+    let (stats, skipped) = draw_scene(&mut r, scene, meshes, shading, options)?;
     Ok(Frame {
         width,
         height,
@@ -578,7 +620,7 @@ pub fn render_meshes(
         covered: (0..r.depth.len()).map(|k| r.is_covered(k)).collect(),
         intensities: r.intensity,
         stats,
-        skipped: plan.skipped,
+        skipped,
     })
 }
 

@@ -2,12 +2,16 @@
 //! `materials` and the specular form a scene uses.
 
 use super::colour::Rgb;
-use super::real::Vector;
+use super::real::{Real, Vector};
 use crate::spec::{colour, field, number, object, Kind};
 use serde::{Deserialize, Serialize};
 
 /// Largest accepted specular exponent `n_s`.
 pub const MAX_EXPONENT: f64 = 1e6;
+/// Largest whole exponent the f32 path raises to by repeated squaring. Squaring doubles the
+/// relative error of what it squares, so `c^k` comes out within about `k` ulps of the correctly
+/// rounded power: at 256 that is 1.5·10⁻⁵ of the value, far below a step of an 8-bit pixel.
+pub const MAX_WHOLE_POWER: u32 = 256;
 
 /// Which specular term the model uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, ts_rs::TS)]
@@ -66,11 +70,13 @@ impl Material {
 
     /// The coefficients in the precision of a renderer.
     pub fn coefficients<V: Vector>(&self) -> Coefficients<V> {
+        let whole = self.ns.fract() == 0.0 && self.ns <= MAX_WHOLE_POWER as f64;
         Coefficients {
             ka: V::from_f64s(self.ka.0),
             kd: V::from_f64s(self.kd.0),
             ks: V::from_f64s(self.ks.0),
-            ns: <V::S as super::real::Real>::from_f64(self.ns),
+            ns: <V::S as Real>::from_f64(self.ns),
+            ns_whole: (whole && <V::S as Real>::FAST_WHOLE_POWERS).then_some(self.ns as i32),
         }
     }
 }
@@ -82,4 +88,6 @@ pub struct Coefficients<V: Vector> {
     pub kd: V,
     pub ks: V,
     pub ns: V::S,
+    /// `n_s` as a whole number, when the precision's fast path raises to it by squaring.
+    pub ns_whole: Option<i32>,
 }

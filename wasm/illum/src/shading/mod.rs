@@ -16,4 +16,4 @@ pub use lambert::{ambient_plus_diffuse, lambert, lambert_cos};
 pub use material::{Coefficients, Material, Specular, MAX_EXPONENT};
 pub use model::{Lighting, Passes, Terms};
 pub use real::{Real, Vector};
-pub use specular::{halfway, lobe, reflect};
+pub use specular::{halfway, lobe, lobe_with, reflect};

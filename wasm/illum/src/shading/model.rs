@@ -10,7 +10,7 @@
 use super::colour::Rgb;
 use super::material::{Coefficients, Specular};
 use super::real::{Real, Vector};
-use super::specular::{lobe, reflect};
+use super::specular::{lobe_with, reflect};
 use crate::light::{Light, LightAt};
 use serde::Serialize;
 
@@ -88,7 +88,7 @@ impl<V: Vector> Lighting<V> {
                 V::ZERO
             };
             if self.passes.specular {
-                term += m.ks * self.lobe(n, l, v, m.ns);
+                term += m.ks * self.lobe(n, l, v, m);
             }
             i += il * term;
         }
@@ -96,11 +96,13 @@ impl<V: Vector> Lighting<V> {
     }
 
     /// The cosine power of the specular term for unit `n`, `l`, `v`.
-    fn lobe(&self, n: V, l: V, v: V, n_s: V::S) -> V::S {
-        match self.specular {
-            Specular::Blinn => lobe(n.dot((l + v).normalize_or_zero()), n_s),
-            Specular::Phong => lobe(v.dot(reflect(l, n)), n_s),
-        }
+    #[inline]
+    fn lobe(&self, n: V, l: V, v: V, m: &Coefficients<V>) -> V::S {
+        let c = match self.specular {
+            Specular::Blinn => n.dot((l + v).normalize_or_zero()),
+            Specular::Phong => v.dot(reflect(l, n)),
+        };
+        lobe_with(c, m.ns, m.ns_whole)
     }
 
     /// The model's three terms separately (for the CLI's `shade` and the widgets that show each
@@ -129,7 +131,7 @@ impl<V: Vector> Lighting<V> {
                 t.diffuse += il * (m.kd * n_dot_l);
             }
             if self.passes.specular {
-                t.specular += il * (m.ks * self.lobe(n, l, v, m.ns));
+                t.specular += il * (m.ks * self.lobe(n, l, v, m));
             }
         }
         t

@@ -23,13 +23,19 @@ pub trait Real:
     fn from_f64(v: f64) -> Self;
     fn to_f64(self) -> f64;
     fn powf(self, e: Self) -> Self;
+    fn powi(self, e: i32) -> Self;
+    /// Whether the renderers' fast path may raise to a whole exponent by repeated squaring
+    /// (`powi`) instead of `powf`: yes in f32, whose pixels do not see the few ulps of
+    /// difference; no in f64, where the references keep the correctly rounded `powf`.
+    const FAST_WHOLE_POWERS: bool;
     fn sqrt(self) -> Self;
     fn is_finite(self) -> bool;
 }
 
 macro_rules! real {
-    ($t:ty) => {
+    ($t:ty, $fast:expr) => {
         impl Real for $t {
+            const FAST_WHOLE_POWERS: bool = $fast;
             const ZERO: Self = 0.0;
             const ONE: Self = 1.0;
             fn from_f64(v: f64) -> Self {
@@ -41,6 +47,9 @@ macro_rules! real {
             fn powf(self, e: Self) -> Self {
                 <$t>::powf(self, e)
             }
+            fn powi(self, e: i32) -> Self {
+                <$t>::powi(self, e)
+            }
             fn sqrt(self) -> Self {
                 <$t>::sqrt(self)
             }
@@ -50,8 +59,8 @@ macro_rules! real {
         }
     };
 }
-real!(f32);
-real!(f64);
+real!(f32, true);
+real!(f64, false);
 
 /// A 3-vector of one precision, with the few operations the model needs (glam's own names).
 pub trait Vector:

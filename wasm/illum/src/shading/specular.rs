@@ -23,6 +23,13 @@ pub fn halfway<V: Vector>(l: V, v: V) -> Option<V> {
 /// `n_s = 0` gives 1 (`0⁰ = 1`), so the term is then the constant `k_s·I_l`; any `n_s ≥ 0` gives a
 /// value in `[0, 1]`, and a NaN cosine gives 0.
 pub fn lobe<S: Real>(c: S, n_s: S) -> S {
+    lobe_with(c, n_s, None)
+}
+
+/// [`lobe`] with the exponent also given as a whole number (see
+/// [`crate::shading::Coefficients::ns_whole`]), which is then raised to by repeated squaring.
+#[inline]
+pub fn lobe_with<S: Real>(c: S, n_s: S, whole: Option<i32>) -> S {
     let c = if c > S::ZERO {
         if c < S::ONE {
             c
@@ -32,7 +39,11 @@ pub fn lobe<S: Real>(c: S, n_s: S) -> S {
     } else {
         S::ZERO
     };
-    c.powf(n_s)
+    match whole {
+        // 0⁰ = 1 here as in powf.
+        Some(k) => c.powi(k),
+        None => c.powf(n_s),
+    }
 }
 
 #[cfg(test)]
@@ -71,5 +82,13 @@ mod tests {
         assert_eq!(lobe(0.0f64, 0.0), 1.0);
         assert_eq!(lobe(0.5f64, 2.0), 0.25);
         assert_eq!(lobe(1.0 + 1e-7, 1e6), 1.0);
+        // Whole powers by squaring agree with powf to about k ulps (see MAX_WHOLE_POWER).
+        for k in [0, 1, 2, 7, 40, 128, 256] {
+            for c in [0.0f32, 0.1, 0.5, 0.93, 0.999, 1.0] {
+                let (a, b) = (lobe_with(c, k as f32, Some(k)), lobe(c, k as f32));
+                let ulps = (k.max(1) as f32) * f32::EPSILON;
+                assert!((a - b).abs() <= ulps * b + 1e-38, "{c}^{k}: {a} vs {b}");
+            }
+        }
     }
 }

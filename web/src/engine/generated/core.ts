@@ -387,3 +387,7 @@ hit: boolean, light: [number, number, number] | null,
  * The surface point and its unit normal under the pixel.
  */
 point: [number, number, number] | null, normal: [number, number, number] | null, };
+
+export type TessellationRequest = { scene: PolygonScene, };
+
+export type MeshData = { positions: Array<number>, normals: Array<number>, indices: Array<number>, };
