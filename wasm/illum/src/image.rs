@@ -108,6 +108,8 @@ impl RgbaImage {
 /// (`max` returns the other operand for NaN, and the float-to-int cast saturates).
 #[inline]
 pub fn to_byte(v: f32) -> u8 {
+    // Not `clamp`: that keeps a NaN, and `max` is what turns it into 0.
+    #[allow(clippy::manual_clamp)]
     let x = v.max(0.0).min(1.0) * 255.0 + 0.5;
     // SAFETY: `x` lies in [0.5, 255.5]: `max` turns NaN into 0 and the clamp bounds the rest,
     // so truncating it to u8 is exact. (The checked `as` cast costs as much again as the rest
