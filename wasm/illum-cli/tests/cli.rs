@@ -120,3 +120,168 @@ fn bad_input_exits_2_with_one_line() {
         assert!(out.stdout.is_empty());
     }
 }
+
+fn temp_dir(name: &str) -> std::path::PathBuf {
+    let dir = std::env::temp_dir().join(format!("illum-cli-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn catalog_lists_every_entry_with_its_defaults() {
+    let v = one_json_object(&illum(&["catalog", "--json"]));
+    let names = |k: &str| -> Vec<String> {
+        v[k].as_array()
+            .unwrap()
+            .iter()
+            .map(|e| e["name"].as_str().unwrap().to_string())
+            .collect()
+    };
+    for s in [
+        "lambert-sphere",
+        "polygon-scene",
+        "teapot",
+        "shading-compare",
+        "scene-file",
+    ] {
+        assert!(names("scenes").contains(&s.to_string()), "{s}");
+    }
+    for t in [
+        "gouraud",
+        "phong-normals",
+        "scanline-profile",
+        "highlight-light",
+    ] {
+        assert!(names("traces").contains(&t.to_string()), "{t}");
+    }
+    assert!(names("experiments").contains(&"lambert-supersampling".to_string()));
+    let lambert = &v["scenes"][0];
+    assert_eq!(lambert["defaults"]["kd"], 0.8);
+    assert!(lambert["spec"]["fields"].is_array());
+}
+
+#[test]
+fn every_trace_reproduces_from_the_shell() {
+    let v = one_json_object(&illum(&["trace", "--name", "gouraud", "--json"]));
+    assert_eq!(v["name"], "gouraud");
+    assert!(v["trace"]["pixels"].as_array().unwrap().len() > 10);
+    let p = r#"{"scene": {"mesh": "cylinder", "tessellation": 6}, "width": 64, "height": 48, "row": 24}"#;
+    let v = one_json_object(&illum(&[
+        "trace",
+        "--name",
+        "scanline-profile",
+        "--params",
+        p,
+        "--json",
+    ]));
+    assert_eq!(v["trace"]["row"], 24);
+    assert_eq!(v["trace"]["intensity"].as_array().unwrap().len(), 64);
+}
+
+#[test]
+fn render_takes_every_catalog_scene_and_scene_files() {
+    let dir = temp_dir("render");
+    // A scene with several images writes them all.
+    let out = dir.join("compare.png");
+    let v = one_json_object(&illum(&[
+        "render",
+        "--scene",
+        "shading-compare",
+        "--width",
+        "32",
+        "--height",
+        "32",
+        "--out",
+        out.to_str().unwrap(),
+        "--json",
+    ]));
+    let images = v["images"].as_array().unwrap();
+    assert_eq!(images.len(), 6);
+    for p in images {
+        assert!(std::fs::metadata(p.as_str().unwrap()).unwrap().len() > 0);
+    }
+    // A scene file, with its errors naming the field.
+    let file = dir.join("scene.json");
+    std::fs::write(
+        &file,
+        r#"{"lights": [{"type": "point", "position": [0, -6, 6]}],
+            "objects": [{"type": "sphere", "center": [0, 0, 1], "radius": 1}]}"#,
+    )
+    .unwrap();
+    let png = dir.join("scene.png");
+    let v = one_json_object(&illum(&[
+        "render",
+        "--scene",
+        file.to_str().unwrap(),
+        "--shading",
+        "gouraud",
+        "--width",
+        "40",
+        "--height",
+        "30",
+        "--out",
+        png.to_str().unwrap(),
+        "--json",
+    ]));
+    assert_eq!(v["stats"]["shading"], "gouraud");
+    assert_eq!(v["stats"]["objects"], 1);
+    std::fs::write(
+        &file,
+        r#"{"objects": [{"type": "sphere", "center": [0, 0, 1], "radius": 1}, {"type": "sphere", "center": [0, 0, 1], "radius": -2}]}"#,
+    )
+    .unwrap();
+    let bad = illum(&[
+        "render",
+        "--scene",
+        file.to_str().unwrap(),
+        "--out",
+        png.to_str().unwrap(),
+    ]);
+    assert_eq!(bad.status.code(), Some(2));
+    let err = String::from_utf8(bad.stderr).unwrap();
+    assert!(
+        err.contains("scene.objects[1].radius: must be > 0"),
+        "{err}"
+    );
+}
+
+#[test]
+fn out_is_checked_before_rendering_and_never_left_half_written() {
+    let dir = temp_dir("out");
+    for (out, want) in [
+        ("/nonexistent-dir/x.png", "does not exist"),
+        (dir.join("x.jpg").to_str().unwrap(), "must name a .png file"),
+    ] {
+        let r = illum(&["render", "--scene", "lambert-sphere", "--out", out]);
+        assert_eq!(r.status.code(), Some(2));
+        assert!(String::from_utf8_lossy(&r.stderr).contains(want));
+    }
+    // A failing render leaves no file behind.
+    let target = dir.join("never.png");
+    let r = illum(&[
+        "render",
+        "--scene",
+        "lambert-sphere",
+        "--params",
+        r#"{"kd": 3}"#,
+        "--out",
+        target.to_str().unwrap(),
+    ]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(!target.exists());
+    assert!(std::fs::read_dir(&dir).unwrap().all(|e| !e
+        .unwrap()
+        .file_name()
+        .to_string_lossy()
+        .contains("tmp")));
+    let r = illum(&[
+        "render",
+        "--scene",
+        "lambert-sphere",
+        "--shading",
+        "flat",
+        "--out",
+        target.to_str().unwrap(),
+    ]);
+    assert!(String::from_utf8_lossy(&r.stderr).contains("--shading: only the polygon scenes"));
+}

@@ -1,29 +1,12 @@
 //! A cylinder around the z axis from `z = 0` to `z = height`, optionally closed by two caps.
 
-use super::mesh::{Mesh, Surface};
+use super::mesh::Mesh;
 use super::sphere::check_divisions;
+use super::surface::Surface;
+pub use super::surface::{BOTTOM, SIDE, TOP};
 use crate::error::Error;
 use glam::{Vec2, Vec3};
 use std::f32::consts::TAU;
-
-/// Part index of the side in [`Mesh::parts`]; the caps are [`TOP`] and [`BOTTOM`].
-pub const SIDE: u32 = 0;
-pub const TOP: u32 = 1;
-pub const BOTTOM: u32 = 2;
-
-/// The exact normal of the cylinder of [`cylinder`] on part `part` at parameter `uv`: radial on
-/// the side (`φ = 2πu`), ±z on the caps; `None` for an unknown part.
-pub fn normal_at(part: u32, uv: Vec2) -> Option<Vec3> {
-    match part {
-        SIDE => {
-            let phi = TAU * uv.x;
-            Some(Vec3::new(phi.cos(), phi.sin(), 0.0))
-        }
-        TOP => Some(Vec3::Z),
-        BOTTOM => Some(-Vec3::Z),
-        _ => None,
-    }
-}
 
 /// A cylinder of `segments ≥ 3` around the axis and `rings ≥ 1` bands along it. The side has
 /// radial normals (exact at the vertices); with `caps`, each end gets a fan of `segments`

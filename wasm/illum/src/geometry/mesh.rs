@@ -1,43 +1,7 @@
 //! Triangle meshes with per-vertex normals, and the averaged vertex normal of slide 24.
 
-use super::bezier::BicubicPatch;
+use super::surface::Surface;
 use glam::{DVec3, Vec2, Vec3};
-
-/// The smooth surface a mesh was tessellated from, so that its exact normal can be looked up at
-/// any surface parameter `(u, v)` of any part.
-#[derive(Debug, Clone, PartialEq)]
-pub enum Surface {
-    /// No smooth surface: the flat faces are the surface, so the exact normal is the face normal.
-    Polyhedron,
-    /// `p(u, v) = center + radius · (sin θ cos φ, sin θ sin φ, cos θ)` with `φ = 2πu`, `θ = πv`.
-    Sphere { center: Vec3, radius: f32 },
-    /// A cylinder around the z axis: part 0 is the side (`u` = angle / 2π), part 1 the top cap
-    /// (normal +z), part 2 the bottom cap (normal −z).
-    Cylinder,
-    /// Bicubic Bézier patches; the part of a triangle is its patch index.
-    Patches(Vec<BicubicPatch>),
-}
-
-impl Surface {
-    /// The exact unit normal at parameter `uv` of part `part`, or `None` when the surface has no
-    /// smooth normal there (a polyhedron, an unknown part, or a non-finite `uv`); renderers then
-    /// use the face normal.
-    pub fn normal(&self, part: u32, uv: Vec2) -> Option<Vec3> {
-        if !uv.is_finite() {
-            return None;
-        }
-        match self {
-            Surface::Polyhedron => None,
-            Surface::Sphere { .. } => Some(super::sphere::normal_at(uv)),
-            Surface::Cylinder => super::cylinder::normal_at(part, uv),
-            Surface::Patches(patches) => {
-                let patch = patches.get(part as usize)?;
-                let n = patch.normal(uv.x as f64, uv.y as f64);
-                (n != DVec3::ZERO).then(|| n.as_vec3())
-            }
-        }
-    }
-}
 
 /// An indexed triangle mesh. Triangles are counter-clockwise seen from the front, i.e. the face
 /// normal `(b − a) × (c − a)` points out of the surface.

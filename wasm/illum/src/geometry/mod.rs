@@ -12,10 +12,12 @@ pub mod bezier;
 pub mod cylinder;
 pub mod mesh;
 pub mod sphere;
+pub mod surface;
 pub mod teapot;
 
 pub use bezier::BicubicPatch;
 pub use cylinder::cylinder;
-pub use mesh::{face_normal, vertex_normals, Mesh, Surface};
+pub use mesh::{face_normal, vertex_normals, Mesh};
 pub use sphere::uv_sphere;
+pub use surface::Surface;
 pub use teapot::{teapot, teapot_patches};

@@ -1,22 +1,12 @@
 //! The UV sphere: `slices` around the z axis, `stacks` from the north pole to the south pole.
 
-use super::mesh::{Mesh, Surface};
+use super::mesh::Mesh;
+use super::surface::{sphere_normal_at as normal_at, Surface};
 use crate::error::Error;
 use glam::{Vec2, Vec3};
-use std::f32::consts::{PI, TAU};
 
 /// Largest accepted number of slices or stacks (a 1024 × 1024 sphere has two million triangles).
 pub const MAX_DIVISIONS: u32 = 1024;
-
-/// The exact unit normal of the sphere at surface parameter `uv` (`φ = 2πu`, `θ = πv`).
-pub fn normal_at(uv: Vec2) -> Vec3 {
-    let (phi, theta) = (TAU * uv.x, PI * uv.y);
-    Vec3::new(
-        theta.sin() * phi.cos(),
-        theta.sin() * phi.sin(),
-        theta.cos(),
-    )
-}
 
 /// A UV sphere of `slices ≥ 3` around z and `stacks ≥ 2` from pole to pole, with the exact
 /// sphere normal at every vertex (call [`Mesh::average_normals`] for the averaged ones of slide

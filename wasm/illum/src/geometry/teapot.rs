@@ -3,7 +3,8 @@
 //! derivatives.
 
 use super::bezier::BicubicPatch;
-use super::mesh::{Mesh, Surface};
+use super::mesh::Mesh;
+use super::surface::Surface;
 use crate::error::Error;
 use glam::{DVec3, Vec2};
 use serde::Deserialize;
