@@ -8,6 +8,7 @@ pub mod error;
 pub mod geometry;
 pub mod image;
 pub mod measure;
+pub mod radiosity;
 pub mod raster;
 pub mod sample;
 pub mod scene;

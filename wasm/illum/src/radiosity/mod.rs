@@ -1,0 +1,15 @@
+//! Radiosity (slides 71–96): the scene discretized into patches with constant radiosity `B_i`,
+//! form factors `F_ij`, and the radiosity equation `B_i = E_i + ρ_i Σ_j F_ij B_j` solved for `B`.
+//!
+//! - [`patch`] — parallelogram and triangle patches, subdivision into elements;
+//! - [`scene`] — named patches with `ρ` and `E`, the Cornell box, the furnace, JSON scenes;
+//! - [`visibility`] — occluders and shadow rays (the one place to swap for `ray::`);
+//! - [`form_factor`] — analytic, hemicube and Monte Carlo form factors and the matrix;
+
+pub mod form_factor;
+pub mod patch;
+pub mod scene;
+pub mod visibility;
+
+pub use patch::{Patch, Shape};
+pub use scene::{cornell_box, furnace, Element, Elements, Rgb, Scene, ScenePatch};
