@@ -9,6 +9,7 @@
 pub mod form_factor;
 pub mod patch;
 pub mod scene;
+pub mod solve;
 pub mod visibility;
 
 pub use patch::{Patch, Shape};
