@@ -338,3 +338,111 @@ fn every_solver_agrees_with_the_direct_solution_in_the_cornell_box() {
         .zip(&p.b)
         .all(|(d, b)| (0..3).all(|c| d[c] >= b[c])));
 }
+
+fn per_surface(
+    scene: &Scene,
+    params: &illum::radiosity::Params,
+) -> (
+    Vec<illum::radiosity::run::SurfaceRadiosity>,
+    illum::radiosity::Run,
+) {
+    let r = illum::radiosity::run(scene, params).unwrap();
+    (r.surfaces(), r)
+}
+
+#[test]
+fn hierarchical_and_stochastic_agree_with_the_direct_solution_per_surface() {
+    use illum::radiosity::{Params, SolverKind};
+    let scene = cornell_box();
+    let direct_params = Params {
+        subdivide: 6,
+        solver: SolverKind::Direct,
+        ..Params::default()
+    };
+    let (want, _) = per_surface(&scene, &direct_params);
+    // Both differ from the direct solution by discretization (links vs a uniform mesh; exact ray
+    // visibility vs point-sampled visibility) and, for stochastic, noise: a few per cent.
+    for (solver, tol) in [
+        (SolverKind::Hierarchical, 0.06),
+        (SolverKind::Stochastic, 0.07),
+    ] {
+        let (got, run) = per_surface(
+            &scene,
+            &Params {
+                subdivide: 6,
+                solver,
+                solve: SolveOptions {
+                    tolerance: 1e-4,
+                    ..SolveOptions::default()
+                },
+                stochastic: illum::radiosity::stochastic::StochasticOptions {
+                    rays: 60_000,
+                    seed: 7,
+                },
+                ..Params::default()
+            },
+        );
+        assert!(run.solution.converged, "{solver:?}");
+        for (g, w) in got.iter().zip(&want) {
+            assert_eq!(g.name, w.name);
+            assert!((g.area - w.area).abs() < 1e-6 * w.area);
+            for c in 0..3 {
+                let rel = (g.radiosity[c] - w.radiosity[c]).abs() / w.radiosity[c].max(1e-3);
+                assert!(
+                    rel < tol,
+                    "{solver:?} {} channel {c}: {} vs {}",
+                    g.name,
+                    g.radiosity[c],
+                    w.radiosity[c]
+                );
+            }
+        }
+        if solver == SolverKind::Hierarchical {
+            let h = run.hierarchy.unwrap();
+            assert!(h.links < h.uniform_interactions, "{h:?}");
+            assert!(run.links.unwrap().len() as u64 == h.links);
+        }
+    }
+}
+
+#[test]
+fn hierarchical_furnace_and_singular() {
+    use illum::radiosity::hierarchical::{solve, HierarchicalOptions, Oracle};
+    let s = furnace(0.9, 1.0, 1.0).unwrap();
+    let opts = SolveOptions {
+        tolerance: 1e-9,
+        ..SolveOptions::default()
+    };
+    // The area oracle links leaves of one level: each leaf's links tile the box, so the
+    // furnace is exact to quadrature accuracy.
+    let uniform = HierarchicalOptions {
+        oracle: Oracle::Area { max_area: 0.01 },
+        ..HierarchicalOptions::default()
+    };
+    let (sol, _) = solve(&s, &opts, &uniform).unwrap();
+    assert!(sol.converged);
+    assert!(
+        sol.b.iter().all(|b| (b[0] - 10.0).abs() < 1e-6),
+        "{:?}",
+        sol.b[0]
+    );
+    // The form-factor oracle pushes an ancestor's average share to every leaf below it: each
+    // link errs by up to about ε, and near edges those errors add up, amplified by 1/(1 − ρ) = 10
+    // here; the area-weighted mean stays within 10 %.
+    let (sol, h) = solve(&s, &opts, &HierarchicalOptions::default()).unwrap();
+    let leaves = h.leaves();
+    let areas: Vec<f64> = leaves.iter().map(|&k| h.nodes[k].patch.area()).collect();
+    let mean =
+        sol.b.iter().zip(&areas).map(|(b, a)| b[0] * a).sum::<f64>() / areas.iter().sum::<f64>();
+    assert!((mean - 10.0).abs() < 0.1 * 10.0, "{mean}");
+    assert!(h.stats.links < h.stats.uniform_interactions / 20);
+    let s = furnace(1.0, 1.0, 1.0).unwrap();
+    let e = solve(
+        &s,
+        &SolveOptions::default(),
+        &HierarchicalOptions::default(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("singular"), "{e}");
+}

@@ -192,6 +192,11 @@ impl FormFactors {
     }
 }
 
+/// Whether one patch lies entirely at or behind the other's plane, so that `F = 0` both ways.
+pub fn facing_away(a: &super::patch::Patch, b: &super::patch::Patch) -> bool {
+    behind(a, b) || behind(b, a)
+}
+
 /// Whether every vertex of `b` lies at or behind the plane of `a`.
 fn behind(a: &super::patch::Patch, b: &super::patch::Patch) -> bool {
     let n = a.normal();
@@ -213,7 +218,7 @@ fn worth_evaluating(
         stats.pairs_coplanar += 1;
         return false;
     }
-    if behind(&ei.patch, &ej.patch) || behind(&ej.patch, &ei.patch) {
+    if facing_away(&ei.patch, &ej.patch) {
         stats.pairs_facing_away += 1;
         return false;
     }

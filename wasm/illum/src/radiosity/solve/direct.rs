@@ -78,6 +78,7 @@ pub fn solve(system: &System, opts: &SolveOptions) -> Result<Solution, Error> {
             interactions,
             rows_used: n as u64,
             rows_skipped: 0,
+            ..SolveStats::default()
         },
         trace: None,
         display: None,

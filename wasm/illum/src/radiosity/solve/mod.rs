@@ -132,6 +132,11 @@ pub struct SolveStats {
     pub rows_used: u64,
     /// Rows never needed, so never computed (progressive with on-demand rows: never shot).
     pub rows_skipped: u64,
+    /// Stochastic radiosity: rays shot, ray–patch tests, and rays that left the scene or hit a
+    /// back face (their power is absorbed, as the form factors would have it).
+    pub rays: u64,
+    pub ray_tests: u64,
+    pub rays_escaped: u64,
 }
 
 /// A solution of the radiosity system.
@@ -360,6 +365,7 @@ fn iterate(
             interactions: iterations as u64 * (n * n) as u64,
             rows_used: n as u64,
             rows_skipped: 0,
+            ..SolveStats::default()
         },
         trace,
         display: None,

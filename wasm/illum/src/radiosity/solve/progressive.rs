@@ -211,6 +211,7 @@ pub fn shoot(
             interactions,
             rows_used: used,
             rows_skipped: n as u64 - used,
+            ..SolveStats::default()
         },
         trace,
         display: Some(display),
