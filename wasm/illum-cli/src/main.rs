@@ -1,7 +1,9 @@
 //! `illum`: the command-line face of the Illum core. Every subcommand takes `--json` and then
 //! prints exactly one JSON object on stdout; bad input exits with status 2 and one line on stderr.
 
+mod formfactor;
 mod gouraud;
+mod radiosity;
 mod render;
 mod report;
 
@@ -27,6 +29,10 @@ enum Command {
     Report(report::Args),
     /// Gouraud-shade one screen triangle as the slides do (direct or incremental), in f64.
     Gouraud(gouraud::Args),
+    /// The form factor from one patch to another (analytic, hemicube or Monte Carlo), in f64.
+    Formfactor(formfactor::Args),
+    /// Solve a radiosity scene (the Cornell box, the furnace or a JSON file).
+    Radiosity(radiosity::Args),
 }
 
 /// What a subcommand hands back: its JSON object, and the human-readable text for the terminal.
@@ -70,11 +76,15 @@ fn main() -> ExitCode {
         Command::Render(a) => a.json,
         Command::Report(a) => a.json,
         Command::Gouraud(a) => a.json,
+        Command::Formfactor(a) => a.json,
+        Command::Radiosity(a) => a.json,
     };
     let outcome = std::panic::catch_unwind(|| match &cli.command {
         Command::Render(a) => render::run(a),
         Command::Report(a) => report::run(a),
         Command::Gouraud(a) => gouraud::run(a),
+        Command::Formfactor(a) => formfactor::run(a),
+        Command::Radiosity(a) => radiosity::run(a),
     });
     match outcome {
         Ok(Ok(out)) => {
