@@ -74,21 +74,22 @@ fn scene_of(a: &Args) -> Result<Scene, String> {
 pub fn run(a: &Args) -> Result<Output, String> {
     let scene = scene_of(a)?;
     let solver = SolverKind::from_name(&a.solver).map_err(|e| format!("--{e}"))?;
-    let form_factors =
-        match a.form_factors.as_str() {
-            "analytic" => Method::default(),
-            "hemicube" => Method::Hemicube {
-                resolution: a.resolution,
-                hemicubes: 1,
-            },
-            "montecarlo" => Method::MonteCarlo {
-                samples: 64,
-                seed: 0,
-            },
-            other => return Err(format!(
+    let form_factors = match a.form_factors.as_str() {
+        "analytic" => Method::default(),
+        "hemicube" => Method::Hemicube {
+            resolution: a.resolution,
+            hemicubes: 1,
+        },
+        "montecarlo" => Method::MonteCarlo {
+            samples: 64,
+            seed: 0,
+        },
+        other => {
+            return Err(format!(
                 "--form-factors: unknown method '{other}' (known: analytic, hemicube, montecarlo)"
-            )),
-        };
+            ))
+        }
+    };
     let params = Params {
         subdivide: a.subdivide,
         solver,

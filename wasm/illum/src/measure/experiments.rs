@@ -9,6 +9,7 @@ pub fn all() -> Vec<Experiment> {
     vec![lambert_supersampling(&Params::default())]
         .into_iter()
         .chain(shading_compare::all())
+        .chain(crate::radiosity::experiments())
         .collect()
 }
 

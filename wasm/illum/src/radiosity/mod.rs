@@ -13,6 +13,7 @@
 //! - [`experiments`] — error against run time for the report and the widgets.
 
 pub mod display;
+pub mod experiments;
 pub mod form_factor;
 pub mod hierarchical;
 pub mod patch;
@@ -22,6 +23,7 @@ pub mod solve;
 pub mod stochastic;
 pub mod visibility;
 
+pub use experiments::experiments;
 pub use patch::{Patch, Shape};
 pub use run::{run, Params, Run, SolverKind};
 pub use scene::{cornell_box, furnace, Element, Elements, Rgb, Scene, ScenePatch};
