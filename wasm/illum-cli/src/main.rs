@@ -2,7 +2,9 @@
 //! prints exactly one JSON object on stdout; bad input exits with status 2 and one line on stderr.
 
 mod catalog;
+mod formfactor;
 mod gouraud;
+mod radiosity;
 mod render;
 mod report;
 mod trace;
@@ -33,6 +35,10 @@ enum Command {
     Report(report::Args),
     /// Gouraud-shade one screen triangle as the slides do (direct or incremental), in f64.
     Gouraud(gouraud::Args),
+    /// The form factor from one patch to another (analytic, hemicube or Monte Carlo), in f64.
+    Formfactor(formfactor::Args),
+    /// Solve a radiosity scene (the Cornell box, the furnace or a JSON file).
+    Radiosity(radiosity::Args),
 }
 
 /// What a subcommand hands back: its JSON object, and the human-readable text for the terminal.
@@ -78,6 +84,8 @@ fn main() -> ExitCode {
         Command::Catalog(a) => a.json,
         Command::Report(a) => a.json,
         Command::Gouraud(a) => a.json,
+        Command::Formfactor(a) => a.json,
+        Command::Radiosity(a) => a.json,
     };
     let outcome = std::panic::catch_unwind(|| match &cli.command {
         Command::Render(a) => render::run(a),
@@ -85,6 +93,8 @@ fn main() -> ExitCode {
         Command::Catalog(a) => catalog::run(a),
         Command::Report(a) => report::run(a),
         Command::Gouraud(a) => gouraud::run(a),
+        Command::Formfactor(a) => formfactor::run(a),
+        Command::Radiosity(a) => radiosity::run(a),
     });
     match outcome {
         Ok(Ok(out)) => {

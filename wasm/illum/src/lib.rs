@@ -10,6 +10,7 @@ pub mod geometry;
 pub mod image;
 pub mod light;
 pub mod measure;
+pub mod radiosity;
 pub mod raster;
 pub mod sample;
 pub mod scene;
