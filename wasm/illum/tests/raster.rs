@@ -869,6 +869,46 @@ fn compare(p: &Params, w: u32, h: u32) -> f64 {
     compare_frames(frame, reference).rmse
 }
 
+/// The wide framing (for the 2:1 image of the Mach-band widget) shows every mesh kind whole,
+/// with a margin on every side, and larger than the square framing does in that image.
+#[test]
+fn the_wide_framing_fills_a_wide_image_with_the_whole_mesh() {
+    use illum::scene::polygon::Framing;
+    let (w, h) = (400u32, 200u32);
+    for mesh in [MeshKind::Sphere, MeshKind::Cylinder, MeshKind::Teapot] {
+        let coverage = |framing| {
+            let p = Params {
+                mesh,
+                framing,
+                ..Params::default()
+            };
+            let f = p.render(w, h).unwrap();
+            let at = |x: u32, y: u32| f.covered[(y * w + x) as usize];
+            let border = (0..w).any(|x| at(x, 0) || at(x, h - 1))
+                || (0..h).any(|y| at(0, y) || at(w - 1, y));
+            (f.covered.iter().filter(|&&c| c).count(), border)
+        };
+        let (wide, wide_border) = coverage(Framing::Wide);
+        let (square, _) = coverage(Framing::Square);
+        assert!(!wide_border, "{mesh:?}: the wide framing cuts the mesh off");
+        assert!(
+            wide > square,
+            "{mesh:?}: wide {wide} px, square {square} px"
+        );
+    }
+    // A camera given wins over the framing.
+    let p = Params {
+        framing: Framing::Wide,
+        camera: Some(Camera::default()),
+        ..Params::default()
+    };
+    assert_eq!(p.camera(), Camera::default());
+    assert_eq!(
+        Params::default().camera(),
+        Params::framing(MeshKind::Teapot, Framing::Square)
+    );
+}
+
 #[test]
 fn scene_parameters_are_validated_by_name() {
     #[allow(non_snake_case)]
@@ -883,6 +923,8 @@ fn scene_parameters_are_validated_by_name() {
     let e = Params::from_json(r#"{"mesh": "sphere", "tessellation": 2}"#).unwrap_err();
     assert!(e.to_string().starts_with("tessellation:"), "{e}");
     assert!(Params::from_json(r#"{"shading": "toon"}"#).is_err());
+    let e = Params::from_json(r#"{"framing": "tall"}"#).unwrap_err();
+    assert!(e.to_string().starts_with("framing:"), "{e}");
     assert!(Params::from_json(r#"{"bogus": 1}"#).is_err());
     let e = Params::from_json(r#"{"illumination": {"material": {"kd": 2}}}"#).unwrap_err();
     assert!(

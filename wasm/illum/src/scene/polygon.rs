@@ -24,6 +24,16 @@ pub enum MeshKind {
     Cylinder,
 }
 
+/// How the mesh kind is framed when no camera is given: for a square image (the default), or
+/// filling a 2:1 image (the Mach-band widget's, slides 28–29).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, ts_rs::TS)]
+#[serde(rename_all = "snake_case")]
+pub enum Framing {
+    #[default]
+    Square,
+    Wide,
+}
+
 /// The material coefficients of the polygon scene (grey or RGB each).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 #[serde(default, deny_unknown_fields)]
@@ -123,6 +133,8 @@ pub struct PolygonScene {
     pub shading: Shading,
     /// The camera; absent, the mesh kind's own framing ([`PolygonScene::framing`]).
     pub camera: Option<Camera>,
+    /// Which of the mesh kind's framings an absent camera takes.
+    pub framing: Framing,
     pub illumination: Illumination,
     pub cull_back_faces: bool,
 }
@@ -135,6 +147,7 @@ impl Default for PolygonScene {
             normals: Normals::Surface,
             shading: Shading::Phong,
             camera: None,
+            framing: Framing::Square,
             illumination: Illumination::default(),
             cull_back_faces: true,
         }
@@ -156,6 +169,7 @@ impl Params for PolygonScene {
             field("normals", choice(&["surface", "averaged"])),
             field("shading", choice(&["flat", "gouraud", "phong", "exact"])),
             field("camera", optional(Camera::spec())),
+            field("framing", choice(&["square", "wide"])),
             field("illumination", Illumination::spec()),
             field("cull_back_faces", Kind::Boolean),
         ])
@@ -179,22 +193,28 @@ impl Params for PolygonScene {
 impl PolygonScene {
     /// The camera in effect: the one given, or the mesh kind's framing.
     pub fn camera(&self) -> Camera {
-        self.camera.unwrap_or_else(|| Self::framing(self.mesh))
+        self.camera
+            .unwrap_or_else(|| Self::framing(self.mesh, self.framing))
     }
 
-    /// A camera that frames the mesh kind (the teapot's is [`Camera::default`]).
-    pub fn framing(mesh: MeshKind) -> Camera {
-        let near = |position: [f64; 3]| Camera {
+    /// A camera that frames the mesh kind (the teapot's square framing is [`Camera::default`]).
+    /// The wide framings come closer and lower, so that the mesh fills a 2:1 image.
+    pub fn framing(mesh: MeshKind, framing: Framing) -> Camera {
+        let camera = |position: [f64; 3], look_at: [f64; 3], fov_deg: f64| Camera {
             position,
-            look_at: [0.0, 0.0, CENTRE_Z],
+            look_at,
             up: [0.0, 0.0, 1.0],
-            fov_deg: 30.0,
+            fov_deg,
             near: 0.01,
         };
-        match mesh {
-            MeshKind::Teapot => Camera::default(),
-            MeshKind::Sphere => near([1.2, -7.0, 3.4]),
-            MeshKind::Cylinder => near([1.2, -8.6, 5.2]),
+        let centre = [0.0, 0.0, CENTRE_Z];
+        match (framing, mesh) {
+            (Framing::Square, MeshKind::Teapot) => Camera::default(),
+            (Framing::Square, MeshKind::Sphere) => camera([1.2, -7.0, 3.4], centre, 30.0),
+            (Framing::Square, MeshKind::Cylinder) => camera([1.2, -8.6, 5.2], centre, 30.0),
+            (Framing::Wide, MeshKind::Teapot) => camera([0.5, -7.6, 3.9], [0.2, 0.0, 1.3], 40.0),
+            (Framing::Wide, MeshKind::Sphere) => camera([0.0, -5.4, 2.4], centre, 40.0),
+            (Framing::Wide, MeshKind::Cylinder) => camera([0.0, -5.6, 3.4], [0.0, 0.0, 1.3], 40.0),
         }
     }
 

@@ -241,6 +241,8 @@ export type Normals = "surface" | "averaged";
 
 export type MeshKind = "teapot" | "sphere" | "cylinder";
 
+export type Framing = "square" | "wide";
+
 export type PolygonMaterial = { ka: Rgb, kd: Rgb, ks: Rgb, 
 /**
  * The specular exponent n.
@@ -262,7 +264,11 @@ tessellation: number | null, normals: Normals, shading: Shading,
 /**
  * The camera; absent, the mesh kind's own framing ([`PolygonScene::framing`]).
  */
-camera: Camera | null, illumination: Illumination, cull_back_faces: boolean, };
+camera: Camera | null, 
+/**
+ * Which of the mesh kind's framings an absent camera takes.
+ */
+framing: Framing, illumination: Illumination, cull_back_faces: boolean, };
 
 export type LambertSphere = { 
 /**
