@@ -197,7 +197,7 @@ test('mach bands: dragging the scanline changes the profile plot and the state',
   await page.goto('./#/28');
   const root = page.locator(MB);
   await expect(root).toHaveAttribute('data-ready', 'true');
-  const plot = `${MB} canvas[data-role=plot]`;
+  const plot = `${MB} [data-role=plot] canvas`;
   const image = `${MB} canvas[data-role=image]`;
   const row0 = (await state(page, MB)).row;
   const plot0 = await canvasHash(page, plot);
@@ -254,7 +254,7 @@ test('mach bands: mesh, tessellation and the Phong comparison change the output;
   await page.goto('./#/29');
   const root = page.locator(MB);
   await expect(root).toHaveAttribute('data-ready', 'true');
-  const plot = `${MB} canvas[data-role=plot]`;
+  const plot = `${MB} [data-role=plot] canvas`;
   const image = `${MB} canvas[data-role=image]`;
   let p = await canvasHash(page, plot);
   await root.locator('input[data-param=phong]').uncheck();

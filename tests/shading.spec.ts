@@ -118,7 +118,7 @@ test.describe('shading-compare', () => {
     await expect.poll(() => json(page, SC, 'data-curves'), { timeout: 30_000 }).toEqual({ flat: 8, gouraud: 8, phong: 8 });
     expect(await json(page, SC, 'data-curve-marked')).toEqual(['flat', 'gouraud', 'phong']);
     await expect(root.locator('[data-role=plot-caption]')).toContainText('now 10');
-    expect(await distinctColours(page, `${SC} canvas[data-role=plot]`)).toBeGreaterThan(3);
+    expect(await distinctColours(page, `${SC} [data-role=plot] canvas`)).toBeGreaterThan(3);
     // A tessellation off the ladder joins it.
     await root.locator('input[data-param=tessellation]').fill('14');
     await expect.poll(() => json(page, SC, 'data-curves'), { timeout: 30_000 }).toEqual({ flat: 8, gouraud: 8, phong: 8 });

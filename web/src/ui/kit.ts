@@ -4,6 +4,7 @@
 // restored from a link by the core, and cleanup on destroy.
 
 import { Dropped } from '../engine/client';
+import { withDefaultAt } from './link-state';
 import type { WidgetContext } from './registry';
 
 const CHROME = `<div class="widget-status" data-role="status"></div>
@@ -87,8 +88,10 @@ export class Kit {
   }
 
   /** Restores the link's state of catalog entry `entry` through the core: the fields the core
-   * accepts are kept, the rest fall back to the defaults and are shown as ignored. Fields named
-   * in `own` belong to the widget, not to the entry; they are returned untouched in `own`. */
+   * accepts are kept, the rest fall back to the defaults and are shown as ignored, each with the
+   * default kept. Fields named in `own` belong to the widget, not to the entry; they are
+   * returned untouched in `own`. (A widget whose state only stands for an entry's parameters
+   * restores it with `restoreLink` of ./link-state.) */
   async restore<P = Record<string, unknown>>(
     entry: string,
     own: string[] = [],
@@ -102,7 +105,7 @@ export class Kit {
       core = rest;
     }
     const s = await this.ctx.engine.sanitize<P>(entry, raw === undefined ? null : core);
-    return { params: s.value, own: mine, problems: s.problems };
+    return { params: s.value, own: mine, problems: s.problems.map((p) => withDefaultAt(p, s.value)) };
   }
 
   /** A timer cleared when the widget is destroyed. */

@@ -1,6 +1,7 @@
 // Plots through uPlot, behind one small interface: several series on shared axes (linear or
 // logarithmic), lines or steps, a ring around a marked point (the current setting of an
-// error-against-run-time curve), and uPlot's cursor readout. Series may have different x values:
+// error-against-run-time curve), dashed vertical rules at chosen x (events along the curve: a
+// kink, an edge crossing), and uPlot's cursor readout. Series may have different x values:
 // they are merged onto one x axis and each series spans the gaps between its own points.
 
 import uPlot from 'uplot';
@@ -17,13 +18,22 @@ export interface Series {
   points?: boolean;
   /** Index (into x/y) of the point to ring. */
   mark?: number;
+  /** Leave a gap where y is null (a profile with holes) instead of spanning it; for series that
+   * share their x values (elsewhere every x of another series would be a gap too). */
+  gaps?: boolean;
 }
 
 export interface Axis {
   label: string;
   log?: boolean;
-  /** Fixed range; otherwise from the data. */
-  range?: [number, number];
+  /** Fixed range, or one made from the data's `[min, max]`; otherwise the data's. */
+  range?: [number, number] | ((min: number, max: number) => [number, number]);
+}
+
+/** A dashed vertical line across the plot at `x`. */
+export interface Rule {
+  x: number;
+  colour: string;
 }
 
 export interface PlotOptions {
@@ -57,6 +67,7 @@ export function align(series: Series[], logX = false, logY = false): (number | n
 export class Plot {
   private u: uPlot | null = null;
   private series: Series[] = [];
+  private rules: Rule[] = [];
   private shape = '';
   private readonly resize: ResizeObserver;
 
@@ -72,23 +83,24 @@ export class Plot {
     return { width: Math.max(160, this.container.clientWidth || 260), height: this.options.height ?? 150 };
   }
 
-  /** Shows `series`; the plot is rebuilt only when the set of series changes. */
-  set(series: Series[]) {
+  /** Shows `series` (and `rules`); the plot is rebuilt only when the set of series changes. */
+  set(series: Series[], rules: Rule[] = []) {
     this.series = series;
+    this.rules = rules;
     const { x, y } = this.options;
     const data = align(series, x.log, y.log) as uPlot.AlignedData;
-    const shape = series.map((s) => `${s.label}|${s.colour}|${s.stepped}|${s.points}`).join(';');
+    const shape = series.map((s) => `${s.label}|${s.colour}|${s.stepped}|${s.points}|${s.gaps}`).join(';');
     if (this.u && shape === this.shape) {
       this.u.setData(data);
       return;
     }
     this.shape = shape;
     this.u?.destroy();
-    const scale = (a: Axis): uPlot.Scale => ({
-      time: false,
-      distr: a.log ? 3 : 1,
-      ...(a.range ? { range: a.range } : {}),
-    });
+    const scale = (a: Axis): uPlot.Scale => {
+      const r = a.range;
+      const range = typeof r === 'function' ? (_: uPlot, min: number, max: number) => r(min, max) : r;
+      return { time: false, distr: a.log ? 3 : 1, ...(range ? { range } : {}) };
+    };
     const axis = (a: Axis): uPlot.Axis => ({ label: a.label, stroke: INK, grid: { stroke: GRID }, ticks: { stroke: GRID }, size: 40, labelSize: 14 });
     this.u = new uPlot(
       {
@@ -103,16 +115,35 @@ export class Plot {
             label: s.label,
             stroke: s.colour,
             width: 1.5,
-            spanGaps: true,
+            spanGaps: !s.gaps,
             points: { show: s.points ?? !s.stepped, size: 5, fill: s.colour },
             ...(s.stepped ? { paths: uPlot.paths.stepped!({ align: 1 }) } : {}),
           })),
         ],
-        hooks: { draw: [(u) => this.drawMarks(u)] },
+        hooks: { draw: [(u) => this.drawRules(u), (u) => this.drawMarks(u)] },
       },
       data,
       this.container,
     );
+  }
+
+  private drawRules(u: uPlot) {
+    const g = u.ctx;
+    const dpr = uPlot.pxRatio;
+    const { top, height } = u.bbox;
+    g.save();
+    g.lineWidth = dpr;
+    g.setLineDash([3 * dpr, 3 * dpr]);
+    for (const r of this.rules) {
+      const px = u.valToPos(r.x, 'x', true);
+      if (!Number.isFinite(px)) continue;
+      g.strokeStyle = r.colour;
+      g.beginPath();
+      g.moveTo(px, top);
+      g.lineTo(px, top + height);
+      g.stroke();
+    }
+    g.restore();
   }
 
   /** Rings the marked point of each series. */

@@ -3,6 +3,12 @@
 // a list of steps; the widget draws the state after step k and the transport only moves k.
 
 const PLAY_MS = 140;
+/** Icons drawn, not typed: the media-control characters (⏮ ⏭ ⏸) are missing from many fonts. */
+const icon = (d: string) => `<svg viewBox="0 0 16 16" width="13" height="13" aria-hidden="true"><path d="${d}" fill="currentColor" stroke="currentColor" stroke-width="1.6"/></svg>`;
+const FIRST = icon('M3 2v12M13 2 5 8l8 6z');
+const LAST = icon('M13 2v12M3 2l8 6-8 6z');
+const PLAY = '▶';
+const PAUSE = '❚❚';
 
 export interface StepperOptions {
   /** Draws the state after step `k` (0 ..= count − 1). */
@@ -11,6 +17,8 @@ export interface StepperOptions {
   playMs?: number;
   /** Words for step k, shown beside the transport (e.g. "scanline 3, pixel 5"). */
   label?: (k: number) => string;
+  /** Told when playing starts or stops (by the user, or at the last step). */
+  onPlaying?: (playing: boolean) => void;
 }
 
 export class Stepper {
@@ -27,14 +35,14 @@ export class Stepper {
     this.el.className = 'stepper';
     this.el.setAttribute('role', 'group');
     this.el.setAttribute('aria-label', 'step through the algorithm');
-    const button = (role: string, label: string, text: string, go: () => void) => {
+    const button = (role: string, label: string, html: string, go: () => void) => {
       const b = document.createElement('button');
       b.type = 'button';
       b.className = 'stepper-btn';
       b.dataset.role = role;
       b.title = label;
       b.setAttribute('aria-label', label);
-      b.textContent = text;
+      b.innerHTML = html;
       b.addEventListener('click', go);
       return b;
     };
@@ -44,16 +52,16 @@ export class Stepper {
     this.scrub.dataset.role = 'scrub';
     this.scrub.setAttribute('aria-label', 'step');
     this.scrub.addEventListener('input', () => this.go(Number(this.scrub.value), true));
-    this.play = button('play', 'play', '▶', () => this.toggle());
+    this.play = button('play', 'play', PLAY, () => this.toggle());
     this.text = document.createElement('span');
     this.text.className = 'stepper-label';
     this.text.dataset.role = 'step-label';
     this.el.append(
-      button('first', 'first step', '⏮', () => this.go(0, true)),
+      button('first', 'first step', FIRST, () => this.go(0, true)),
       button('back', 'previous step', '◀', () => this.go(this.k - 1, true)),
       this.play,
       button('forward', 'next step', '▶|', () => this.go(this.k + 1, true)),
-      button('last', 'last step', '⏭', () => this.go(this.count - 1, true)),
+      button('last', 'last step', LAST, () => this.go(this.count - 1, true)),
       this.scrub,
       this.text,
     );
@@ -97,9 +105,10 @@ export class Stepper {
   start() {
     if (this.playing || this.count === 0) return;
     if (this.k >= this.count - 1) this.go(0);
-    this.play.textContent = '⏸';
+    this.play.textContent = PAUSE;
     this.play.setAttribute('aria-label', 'pause');
     this.el.dataset.playing = 'true';
+    this.opts.onPlaying?.(true);
     this.timer = window.setInterval(() => {
       if (this.k >= this.count - 1) this.pause();
       else this.go(this.k + 1);
@@ -110,9 +119,10 @@ export class Stepper {
     if (!this.playing) return;
     window.clearInterval(this.timer);
     this.timer = 0;
-    this.play.textContent = '▶';
+    this.play.textContent = PLAY;
     this.play.setAttribute('aria-label', 'play');
     this.el.dataset.playing = 'false';
+    this.opts.onPlaying?.(false);
   }
 
   destroy() {

@@ -1,0 +1,157 @@
+// A panic in the core recovers every widget, whatever was in flight: on its slide each widget has
+// two controls changed (the second one's request still running when the core panics), then
+// `illum.testPanic` makes a worker's wasm instance trap. The crash is shown, and the next
+// interaction renders a new frame with a fresh worker and clears the error; the deck still turns.
+// (Before the worker pool, a crash left 5 of 6 widget kinds frozen until a reload.)
+
+import type { Locator, Page } from '@playwright/test';
+import { test, expect, atSlide, canvasHash } from './fixtures';
+
+interface Case {
+  widget: string;
+  slide: number;
+  /** The canvas whose pixels the last interaction changes. */
+  canvas: string;
+  /** The first change, and the state that shows it landed. */
+  first: (root: Locator) => Promise<void>;
+  landed: (state: any) => boolean;
+  /** The second change: its request is in flight when the core panics. */
+  second: (root: Locator) => Promise<void>;
+  /** The interaction after the crash, and the state it leads to. */
+  after: (root: Locator) => Promise<void>;
+  recovered: (state: any) => boolean;
+}
+
+const slider = (root: Locator, param: string, value: string) => root.locator(`input[data-param=${param}]`).fill(value);
+
+const cases: Case[] = [
+  {
+    widget: 'lambert-sphere',
+    slide: 10,
+    canvas: 'canvas[data-role=image]',
+    first: (root) => slider(root, 'kd', '0.3'),
+    landed: (s) => s.kd === 0.3,
+    second: (root) => slider(root, 'ka', '0.25'),
+    after: (root) => slider(root, 'il', '2'),
+    recovered: (s) => s.il === 2,
+  },
+  {
+    widget: 'shading-compare',
+    slide: 35,
+    canvas: 'canvas[data-role=image][data-method=flat]',
+    first: (root) => root.locator('button[data-param=method][data-method=exact]').click(),
+    landed: (s) => s.methods.includes('exact'),
+    second: (root) => slider(root, 'tessellation', '12'),
+    after: (root) => slider(root, 'tessellation', '16'),
+    recovered: (s) => s.tessellation === 16,
+  },
+  {
+    widget: 'gouraud-highlight',
+    slide: 34,
+    canvas: 'canvas[data-role=image][data-method=phong]',
+    first: (root) => root.locator('button[data-param=playing]').click(),
+    landed: (s) => s.playing === false,
+    second: (root) => slider(root, 'ns', '60'),
+    after: (root) => slider(root, 'tessellation', '12'),
+    recovered: (s) => s.tessellation === 12,
+  },
+  {
+    widget: 'mach-bands',
+    slide: 29,
+    canvas: 'canvas[data-role=image]',
+    first: (root) => root.locator('input[data-param=phong]').uncheck(),
+    landed: (s) => s.phong === false,
+    second: (root) => slider(root, 'tessellation', '8'),
+    after: (root) => slider(root, 'tessellation', '6'),
+    recovered: (s) => s.tessellation === 6,
+  },
+  {
+    widget: 'phong-normals',
+    slide: 32,
+    canvas: 'canvas[data-role=image]',
+    first: (root) => slider(root, 'tilt1', '20'),
+    landed: (s) => s.normals[0][0] === 20,
+    second: (root) => slider(root, 'ns', '80'),
+    after: (root) => slider(root, 'tilt2', '10'),
+    recovered: (s) => s.normals[1][0] === 10,
+  },
+  {
+    widget: 'gouraud-stepper',
+    slide: 26,
+    canvas: 'canvas[data-role=image]',
+    first: (root) => slider(root, 'i1', '0.5'),
+    landed: (s) => s.tri[0].i === 0.5,
+    second: (root) => root.locator('input[data-param=incremental]').check(),
+    after: (root) => slider(root, 'i2', '0.7'),
+    recovered: (s) => s.tri[1].i === 0.7,
+  },
+];
+
+const state = async (root: Locator) => JSON.parse((await root.getAttribute('data-state')) ?? 'null');
+const restarts = (page: Page) => page.evaluate(() => (window as any).illum.engine.stats.restarts as number);
+
+for (const c of cases) {
+  test(`${c.widget} recovers from a panic in the core (slide ${c.slide})`, async ({ page, problems }) => {
+    await page.goto(`./#/${c.slide}`);
+    const root = page.locator(`[data-widget=${c.widget}]`);
+    await expect(root).toHaveAttribute('data-ready', 'true');
+    await c.first(root);
+    await expect.poll(async () => c.landed(await state(root))).toBe(true);
+    const restarts0 = await restarts(page);
+    // Every value the error box takes (a frame that lands clears it again).
+    await root.evaluate((el) => {
+      const seen: string[] = ((window as any).errorsSeen = []);
+      const record = (rs: MutationRecord[]) => rs.forEach((r) => seen.push(r.oldValue ?? '', (r.target as HTMLElement).dataset.error ?? ''));
+      new MutationObserver(record).observe(el, { attributes: true, attributeFilter: ['data-error'], attributeOldValue: true });
+    });
+
+    // The second change and the panic at once: the change's request is queued or running.
+    await c.second(root);
+    const reply = await page.evaluate(() => (window as any).illum.testPanic('boom'));
+    expect(reply).toContain('test panic: boom');
+    expect(await restarts(page)).toBeGreaterThan(restarts0);
+    await expect.poll(() => page.evaluate(() => (window as any).errorsSeen.some((e: string) => e.includes('boom')))).toBe(true);
+    // Let the second change's request settle (it landed on the other worker or failed).
+    await page.waitForTimeout(400);
+
+    // The next interaction is answered by the core, renders a new frame and clears the error.
+    await page.evaluate(() => {
+      const engine = (window as any).illum.engine;
+      const w = window as any;
+      w.answered = 0;
+      for (const k of ['render', 'trace']) {
+        const call = engine[k].bind(engine);
+        engine[k] = (...args: unknown[]) => call(...args).then((v: unknown) => (w.answered++, v));
+      }
+    });
+    const canvas = `[data-widget=${c.widget}] ${c.canvas}`;
+    const before = await canvasHash(page, canvas);
+    await c.after(root);
+    await expect.poll(() => page.evaluate(() => (window as any).answered)).toBeGreaterThan(0);
+    await expect.poll(async () => c.recovered(await state(root))).toBe(true);
+    await expect.poll(() => canvasHash(page, canvas)).not.toBe(before);
+    await expect(root.locator('[data-role=error]')).toBeHidden();
+    await expect(root).toHaveAttribute('data-error', '');
+    expect(Number(await root.getAttribute('data-frame-ms'))).toBeGreaterThan(0);
+
+    // The deck never froze.
+    await page.evaluate(() => (document.activeElement as HTMLElement | null)?.blur());
+    await page.keyboard.press('ArrowRight');
+    await atSlide(page, c.slide + 1);
+    // The only messages are the panic's own.
+    expect(problems.list.filter((p) => !p.includes('boom'))).toEqual([]);
+  });
+}
+
+test('after a panic every widget kind starts afresh on its slide', async ({ page, problems }) => {
+  await page.goto('./#/10');
+  await expect(page.locator('[data-widget=lambert-sphere]')).toHaveAttribute('data-ready', 'true');
+  await page.evaluate(() => (window as any).illum.testPanic('boom'));
+  for (const [n, id] of [[22, 'shading-compare'], [26, 'gouraud-stepper'], [29, 'mach-bands'], [33, 'phong-normals'], [34, 'gouraud-highlight']] as const) {
+    await page.goto(`./#/${n}`);
+    const root = page.locator(`[data-widget=${id}]`);
+    await expect(root).toHaveAttribute('data-ready', 'true');
+    await expect(root.locator('[data-role=error]')).toBeHidden();
+  }
+  expect(problems.list.filter((p) => !p.includes('boom'))).toEqual([]);
+});
