@@ -1,4 +1,15 @@
-// Shared parameter controls: a labelled slider with its value, and a select.
+// Shared parameter controls: a labelled slider with its value, a select, a toggle; and the range
+// a control offers, never beyond what the core accepts.
+
+import { range } from '../engine/catalog';
+import type { EntryInfo } from '../engine/generated/core';
+
+/** The part of `ui` (the range a control offers: an interactive choice) that the core accepts at
+ * `path` of `entry`. */
+export function offered<R extends { min: number; max: number }>(entry: EntryInfo, path: string, ui: R): R {
+  const core = range(entry, path);
+  return { ...ui, min: Math.max(ui.min, core.min), max: Math.min(ui.max, core.max) };
+}
 
 export interface SliderSpec {
   key: string;

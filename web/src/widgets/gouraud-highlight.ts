@@ -8,7 +8,7 @@
 
 import * as catalog from '../engine/catalog';
 import type { CompareStats, MeshKind, ShadingCompare } from '../engine/generated/core';
-import { select, slider } from '../ui/controls';
+import { offered, select, slider } from '../ui/controls';
 import { Kit } from '../ui/kit';
 import { startFromLink, type CoreParams, type LinkState } from '../ui/link-state';
 import { Plot } from '../ui/plot';
@@ -22,8 +22,8 @@ const BASE = catalog.defaults<ShadingCompare>(ENTRY);
 /** The meshes offered: the two whose highlight can fall between vertices. */
 const MESHES = (catalog.options(ENTRY, 'scene.mesh') as MeshKind[]).filter((m) => m === 'sphere' || m === 'cylinder');
 /** Ranges offered: low-poly meshes, exponents up to very sharp highlights. */
-const TESSELLATION = { min: 3, max: 24 };
-const NS = { min: 1, max: 1000 };
+const TESSELLATION = offered(ENTRY, 'scene.tessellation', { min: 3, max: 24 });
+const NS = offered(ENTRY, 'scene.illumination.material.ns', { min: 1, max: 1000 });
 /** A dim diffuse term under a bright specular one, so that the highlight is what the eye sees. */
 const MATERIAL = { kd: 0.45, ks: 0.5 };
 const SIDE = 256;

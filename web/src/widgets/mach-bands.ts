@@ -8,7 +8,7 @@ import * as catalog from '../engine/catalog';
 import type { MeshKind, PolygonScene, Profile, ProfileRequest } from '../engine/generated/core';
 import type { Image } from '../engine/protocol';
 import { onDrag, pointerFraction } from '../ui/canvas';
-import { select, slider, toggle } from '../ui/controls';
+import { offered, select, slider, toggle } from '../ui/controls';
 import { Kit } from '../ui/kit';
 import { startFromLink, type CoreParams, type LinkState } from '../ui/link-state';
 import { Plot } from '../ui/plot';
@@ -27,9 +27,9 @@ const H = 200;
 /** Tessellations offered and the one each mesh starts at: low-poly, where the bands are plain to
  * see. */
 const TESSELLATION: Record<MeshKind, { min: number; max: number; start: number }> = {
-  sphere: { min: 4, max: 48, start: 12 },
-  cylinder: { min: 3, max: 48, start: 10 },
-  teapot: { min: 1, max: 16, start: 3 },
+  sphere: offered(TRACE, 'scene.tessellation', { min: 4, max: 48, start: 12 }),
+  cylinder: offered(TRACE, 'scene.tessellation', { min: 3, max: 48, start: 10 }),
+  teapot: offered(TRACE, 'scene.tessellation', { min: 1, max: 16, start: 3 }),
 };
 /** Light from the upper left and a mostly diffuse material: the gradient the bands sit on. */
 const LIGHT: [number, number, number] = [-0.5, -1, 0.8];

@@ -7,7 +7,7 @@
 import * as catalog from '../engine/catalog';
 import type { NormalScanline, NormalsRequest } from '../engine/generated/core';
 import { onDrag } from '../ui/canvas';
-import { slider } from '../ui/controls';
+import { offered, slider } from '../ui/controls';
 import { Kit } from '../ui/kit';
 import { startFromLink, type CoreParams, type LinkState } from '../ui/link-state';
 import { Plot } from '../ui/plot';
@@ -20,7 +20,7 @@ const BASE = catalog.defaults<NormalsRequest>(TRACE);
 /** The screen of the trace and the fixed triangle on it: large enough to see the normals turn. */
 const SCREEN: Screen = { w: 40, h: 30, margin: 2, arrow: 6, vertices: [[6.5, 5.5], [34.5, 9.5], [14.5, 26.5]] };
 const MAX_TILT = 80;
-const NS = { min: 1, max: 200 };
+const NS = offered(TRACE, 'illumination.material.ns', { min: 1, max: 200 });
 
 interface State {
   /** Each vertex normal as [tilt from the viewing axis, azimuth on the screen], in degrees

@@ -8,7 +8,7 @@
 import * as catalog from '../engine/catalog';
 import { catalog as listing } from '../engine/client';
 import type { CompareStats, Curve, MeshKind, Shading, ShadingCompare } from '../engine/generated/core';
-import { select, slider } from '../ui/controls';
+import { offered, select, slider } from '../ui/controls';
 import { Kit } from '../ui/kit';
 import { startFromLink, type CoreParams, type LinkState } from '../ui/link-state';
 import { Plot } from '../ui/plot';
@@ -28,8 +28,8 @@ const MESH_TEXT: Partial<Record<MeshKind, string>> = { sphere: 'UV sphere', teap
 /** The tessellations offered (the core accepts far more; these stay interactive) and the one each
  * mesh starts at: coarse enough for the methods to differ at a glance. */
 const TESSELLATION: Partial<Record<MeshKind, { min: number; max: number; start: number }>> = {
-  sphere: { min: 3, max: 48, start: 10 },
-  teapot: { min: 1, max: 16, start: 4 },
+  sphere: offered(ENTRY, 'scene.tessellation', { min: 3, max: 48, start: 10 }),
+  teapot: offered(ENTRY, 'scene.tessellation', { min: 1, max: 16, start: 4 }),
 };
 /** The meshes offered: those with a tessellation range here and error curves in the core. */
 const MESHES = (catalog.options(ENTRY, 'scene.mesh') as MeshKind[]).filter((mesh) => TESSELLATION[mesh] && measured(mesh).length > 0);
