@@ -118,10 +118,10 @@ test('on a phone in portrait the widget sits below the slide', async ({ browser 
   await page.close();
 });
 
-test('the built site loads KaTeX and the favicon from itself', async ({ page, problems }) => {
+test('the built site loads KaTeX and the favicon from itself', async ({ page, problems, baseURL }) => {
   const external: string[] = [];
   page.on('request', (r) => {
-    if (!r.url().startsWith('http://127.0.0.1:4173/some/sub/path/') && !r.url().startsWith('data:') && !r.url().startsWith('blob:'))
+    if (!r.url().startsWith(baseURL!) && !r.url().startsWith('data:') && !r.url().startsWith('blob:'))
       external.push(r.url());
   });
   await page.goto('./#/20');

@@ -12,6 +12,9 @@ export interface Series {
   points?: boolean;
   /** Index (into x/y) of the point to ring. */
   mark?: number;
+  /** Leave a gap where y is null (a profile with holes) instead of spanning it; for series that
+   * share their x values (elsewhere every x of another series would be a gap too). */
+  gaps?: boolean;
 }
 
 /** Merges the series onto one sorted x axis: `[xs, ys₀, ys₁, …]` with null where a series has no
