@@ -7,7 +7,8 @@ import { Dropped } from '../engine/client';
 import { withDefaultAt } from './link-state';
 import type { WidgetContext } from './registry';
 
-const CHROME = `<div class="widget-status" data-role="status"></div>
+const CHROME = `<progress class="widget-progress" data-role="progress" max="1" value="0" hidden></progress>
+  <div class="widget-status" data-role="status"></div>
   <div class="widget-error" data-role="error" role="alert" hidden></div>
   <div class="widget-notice" data-role="notice" hidden></div>`;
 
@@ -42,6 +43,16 @@ export class Kit {
 
   status(text: string) {
     this.statusBox.textContent = text;
+  }
+
+  /** Shows how much of a long computation is done (bands of a frame, steps of an experiment);
+   * hidden again once `done` reaches `total`. */
+  progress(done: number, total: number) {
+    const bar = this.q<HTMLProgressElement>('progress');
+    bar.max = Math.max(1, total);
+    bar.value = done;
+    bar.hidden = done >= total;
+    this.root.dataset.progress = `${done}/${total}`;
   }
 
   showError(msg: string | null) {

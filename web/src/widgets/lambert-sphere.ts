@@ -67,7 +67,9 @@ export const mount: MountFn = (root, ctx) => {
   let generation = 0;
   async function frame(samples: number, gen: number): Promise<boolean> {
     const t0 = performance.now();
-    const r = await kit.call(ctx.engine.render('lambert-sphere', 'lambert-sphere', { ...state, samples }, SIDE, SIDE));
+    const r = await kit.call(
+      ctx.engine.render('lambert-sphere', 'lambert-sphere', { ...state, samples }, SIDE, SIDE, { onProgress: (d, t) => kit.progress(d, t) }),
+    );
     if (!r || gen !== generation) return false;
     putImage(canvas, r.images[0]);
     const ms = performance.now() - t0;
@@ -113,6 +115,7 @@ export const mount: MountFn = (root, ctx) => {
         ctx.engine.experiment('lambert-sphere:experiment', EXPERIMENT.name, { ...state, samples: 1 }, (partial) => {
           curve = partial;
           redrawPlot();
+          kit.progress(partial.points.length, EXPERIMENT.settings.length);
         }),
       );
       if (c) {
