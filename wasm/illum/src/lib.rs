@@ -9,6 +9,7 @@ pub mod geometry;
 pub mod image;
 pub mod measure;
 pub mod raster;
+pub mod ray;
 pub mod sample;
 pub mod scene;
 pub mod shading;

@@ -9,6 +9,7 @@ pub fn all() -> Vec<Experiment> {
     vec![lambert_supersampling(&Params::default())]
         .into_iter()
         .chain(shading_compare::all())
+        .chain(crate::ray::experiments())
         .collect()
 }
 
@@ -16,6 +17,9 @@ pub fn all() -> Vec<Experiment> {
 /// widget sends its state) where the experiment uses them; an unknown name or bad parameters are
 /// an error.
 pub fn by_name(name: &str, params_json: &str) -> Result<Experiment, Error> {
+    if let Some(e) = crate::ray::experiments::by_name(name, params_json) {
+        return e;
+    }
     match name {
         LAMBERT_SUPERSAMPLING => Ok(lambert_supersampling(&Params::from_json(params_json)?)),
         _ => match shading_compare::parse_name(name) {
