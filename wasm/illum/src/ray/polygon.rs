@@ -12,15 +12,17 @@
 //!
 //! **Points exactly on an edge or vertex.** An edge counts when one endpoint lies strictly above
 //! the point and the other at or below it (`y_lower ≤ y < y_upper`, half-open), and only when the
-//! crossing lies *strictly* to the right, which is decided by the exact sign of the orientation
-//! `(upper − lower) × (p − lower)` evaluated from the lower endpoint upwards. Consequences, in the
-//! projection's coordinates: a point on a left or bottom edge is inside, a point on a right or
-//! top edge is outside, and a vertex belongs to the polygon when the polygon covers the region
-//! just right of and above it. Two polygons sharing an edge in one plane compute the same
-//! orientation bit for bit (both from the lower endpoint), so a point on the shared edge belongs
-//! to exactly one of them. (Faces of a polyhedron meeting at an angle solve different planes and
-//! project differently, so near their shared edge rounding decides; meshes that must not leak use
-//! the watertight triangle test of [`super::watertight`].)
+//! crossing lies *strictly* to the right, decided by the sign of the orientation
+//! `(upper − lower) × (p − lower)` — always evaluated from the lower endpoint upwards. This is
+//! the test for the point moved by an infinitesimal `(δ_x, δ_y)` with `0 < δ_y ≪ δ_x`: a point
+//! on a left or bottom edge is inside, on a right or top edge outside, and a vertex belongs to
+//! the polygon that covers the region just right of and above it. Polygons sharing an edge
+//! compute its orientation bit for bit alike, so a 2D point on (or within rounding of) the shared
+//! edge belongs to exactly one of them, and a shared vertex (where `p − lower` is exactly zero)
+//! to exactly one polygon of the fan around it. In 3D the hit point comes from each polygon's
+//! own plane, so for faces meeting at an angle (or coplanar faces with planes rounded apart)
+//! rounding decides near their shared edge; meshes that must not leak use the watertight
+//! triangle test of [`super::watertight`].
 
 use super::counts::Counts;
 use super::hit::Hit;
@@ -401,13 +403,13 @@ mod tests {
         // side, then both sides of the right arm.
         let u = [
             (0.0, 0.0),
-            (3.0, 0.0),
-            (3.0, 3.0),
-            (2.0, 3.0),
-            (2.0, 1.0),
+            (4.0, 0.0),
+            (4.0, 4.0),
+            (3.0, 4.0),
+            (3.0, 1.0),
             (1.0, 1.0),
-            (1.0, 3.0),
-            (0.0, 3.0),
+            (1.0, 4.0),
+            (0.0, 4.0),
         ]
         .map(|(x, y)| DVec2::new(x, y));
         let mut steps = Vec::new();
