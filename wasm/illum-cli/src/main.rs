@@ -1,7 +1,9 @@
 //! `illum`: the command-line face of the Illum core. Every subcommand takes `--json` and then
 //! prints exactly one JSON object on stdout; bad input exits with status 2 and one line on stderr.
 
+mod cast;
 mod gouraud;
+mod intersect;
 mod render;
 mod report;
 
@@ -27,6 +29,10 @@ enum Command {
     Report(report::Args),
     /// Gouraud-shade one screen triangle as the slides do (direct or incremental), in f64.
     Gouraud(gouraud::Args),
+    /// Intersect one ray with one object by the slides' formulas (naive or stable, f32 or f64).
+    Intersect(intersect::Args),
+    /// The closest hit of every ray of a rays file with a scene's objects.
+    Cast(cast::Args),
 }
 
 /// What a subcommand hands back: its JSON object, and the human-readable text for the terminal.
@@ -70,11 +76,15 @@ fn main() -> ExitCode {
         Command::Render(a) => a.json,
         Command::Report(a) => a.json,
         Command::Gouraud(a) => a.json,
+        Command::Intersect(a) => a.json(),
+        Command::Cast(a) => a.json,
     };
     let outcome = std::panic::catch_unwind(|| match &cli.command {
         Command::Render(a) => render::run(a),
         Command::Report(a) => report::run(a),
         Command::Gouraud(a) => gouraud::run(a),
+        Command::Intersect(a) => intersect::run(a),
+        Command::Cast(a) => cast::run(a),
     });
     match outcome {
         Ok(Ok(out)) => {

@@ -6,7 +6,7 @@ use super::counts::Counts;
 use super::hit::{Hit, Intersect};
 use super::moller_trumbore;
 use super::ray::Ray64;
-use super::watertight::{TriangleHit, WatertightRay};
+use super::watertight::{intersect_sheared, Sheared, TriangleHit, WatertightRay};
 use crate::error::Error;
 use glam::{DVec2, DVec3};
 use serde::Serialize;
@@ -88,35 +88,57 @@ impl TriangleMesh {
         self.triangles[k].map(|i| self.positions[i as usize])
     }
 
-    /// Triangle `k` against the ray by the mesh's test (`watertight` holds the ray's constants).
+    /// The per-ray work shared by all triangles: for the watertight test every vertex sheared
+    /// into ray space once (a vertex is shared by about six triangles, so this is about a
+    /// sixth of shearing per triangle, and bit-identical to it).
+    fn prepare(&self, ray: &Ray64) -> Prepared {
+        match self.test {
+            TriangleTest::Watertight => {
+                let w = WatertightRay::new(ray);
+                Prepared::Watertight(self.positions.iter().map(|&p| w.shear(p)).collect())
+            }
+            TriangleTest::MollerTrumbore => Prepared::MollerTrumbore,
+        }
+    }
+
+    /// Triangle `k` against the ray by the mesh's test.
     fn test_triangle(
         &self,
-        watertight: &WatertightRay<DVec3>,
+        prepared: &Prepared,
         ray: &Ray64,
         k: usize,
         t_min: f64,
         t_max: f64,
     ) -> Option<TriangleHit<f64>> {
-        let [a, b, c] = self.triangle(k);
-        match self.test {
-            TriangleTest::Watertight => watertight.intersect(a, b, c, t_min, t_max),
-            TriangleTest::MollerTrumbore => moller_trumbore::intersect(ray, a, b, c, t_min, t_max),
+        let [i, j, l] = self.triangles[k].map(|i| i as usize);
+        match prepared {
+            Prepared::Watertight(s) => intersect_sheared(s[i], s[j], s[l], t_min, t_max),
+            Prepared::MollerTrumbore => {
+                let p = &self.positions;
+                moller_trumbore::intersect(ray, p[i], p[j], p[l], t_min, t_max)
+            }
         }
     }
 
     /// Every hit along the ray in `(t_min, t_max)`, as (t, triangle) in ascending t: what a
     /// parity (inside/outside) count or a leak test needs.
     pub fn all_hits(&self, ray: &Ray64, t_min: f64, t_max: f64) -> Vec<(f64, u32)> {
-        let watertight = WatertightRay::new(ray);
+        let prepared = self.prepare(ray);
         let mut out: Vec<(f64, u32)> = (0..self.triangles.len())
             .filter_map(|k| {
-                self.test_triangle(&watertight, ray, k, t_min, t_max)
+                self.test_triangle(&prepared, ray, k, t_min, t_max)
                     .map(|h| (h.t, k as u32))
             })
             .collect();
         out.sort_by(|x, y| x.0.total_cmp(&y.0));
         out
     }
+}
+
+/// What [`TriangleMesh::prepare`] computes once per ray.
+enum Prepared {
+    Watertight(Vec<Sheared<f64>>),
+    MollerTrumbore,
 }
 
 /// The [`Hit`] of a triangle test: the point from the barycentric weights (accurate to the
@@ -154,11 +176,11 @@ impl Intersect for TriangleMesh {
             counts.saved_by_bounding_sphere += self.triangles.len() as u64;
             return None;
         }
-        let watertight = WatertightRay::new(ray);
+        let prepared = self.prepare(ray);
         let mut best: Option<(usize, TriangleHit<f64>)> = None;
         for k in 0..self.triangles.len() {
             let limit = best.map_or(t_max, |(_, h)| h.t);
-            if let Some(h) = self.test_triangle(&watertight, ray, k, t_min, limit) {
+            if let Some(h) = self.test_triangle(&prepared, ray, k, t_min, limit) {
                 best = Some((k, h));
             }
         }

@@ -148,6 +148,11 @@ pub fn intersect_sheared<R: Real>(
     let u = c.x * b.y - c.y * b.x;
     let v = a.x * c.y - a.y * c.x;
     let w = b.x * a.y - b.y * a.x;
+    // Mixed non-zero signs: outside, and rounded signs are never wrong (the paper's test).
+    let z = R::ZERO;
+    if (u < z || v < z || w < z) && (u > z || v > z || w > z) {
+        return None;
+    }
     if !(u.is_finite() && v.is_finite() && w.is_finite()) {
         return None;
     }
