@@ -18,10 +18,13 @@
 //! Newton starts at the centre of each remaining sub-patch.
 //!
 //! **Fallback.** A start that does not converge — the Jacobian singular, the iterate leaving the
-//! parameter square, `max_iterations` reached — or that converges to a root outside its own
-//! sub-patch (so the sub-patch's own root may still be missing) subdivides that sub-patch further
-//! and starts again in its quarters; at `max_depth` the sub-patch is so small that the centre of
-//! a box still containing the ray is taken as the hit.
+//! parameter square, `max_iterations` reached — or that converges to a new root away from its
+//! own sub-patch and its neighbours (so the sub-patch's own root may still be missing)
+//! subdivides that sub-patch further and starts again in its quarters; at `max_depth` the
+//! sub-patch is so small that the centre of a box still containing the ray is taken as the hit.
+//! A start that lands on the root already found is not followed up: a second, nearer root inside
+//! that same sub-patch — a fold seen almost edge-on — is the case this can miss, and one it
+//! shares with every start-and-converge scheme that does not subdivide to the end.
 //!
 //! **Tolerance.** Newton stops when `|F| ≤ tolerance · size` with `size` the diagonal of the
 //! patch's control-point box (but never below the rounding floor of evaluating `F`, a few ulps of
@@ -178,6 +181,9 @@ fn newton(
 /// iterate) and still count; it is clamped back into the square.
 const PARAMETER_MARGIN: f64 = 1e-9;
 
+/// Parameter distance below which two converged roots are the same root.
+const SAME_ROOT: f64 = 1e-6;
+
 struct Search<'a> {
     rs: BicubicPatch,
     tol: f64,
@@ -214,6 +220,12 @@ impl Search<'_> {
                 self.counts,
             );
             if let Some((u, v, t)) = root {
+                // A start that lands on the root already found (from a neighbouring sub-patch
+                // whose box also contains the ray) has nothing new to say about this one.
+                let known = self.best.is_some_and(|(_, bu, bv, _)| {
+                    (bu - u.clamp(0.0, 1.0)).abs() <= SAME_ROOT
+                        && (bv - v.clamp(0.0, 1.0)).abs() <= SAME_ROOT
+                });
                 let valid = (-PARAMETER_MARGIN..=1.0 + PARAMETER_MARGIN).contains(&u)
                     && (-PARAMETER_MARGIN..=1.0 + PARAMETER_MARGIN).contains(&v)
                     && t > self.t_min
@@ -222,12 +234,15 @@ impl Search<'_> {
                     self.t_limit = t;
                     self.best = Some((t, u.clamp(0.0, 1.0), v.clamp(0.0, 1.0), true));
                 }
-                let margin = 0.01 * size;
+                // A root in this sub-patch or in one of its neighbours (whose boxes overlap this
+                // one's near the surface) is taken as this sub-patch's; one farther away leaves
+                // this sub-patch unexplained, and it is subdivided.
+                let margin = size;
                 let own = u >= u0 - margin
                     && u <= u0 + size + margin
                     && v >= v0 - margin
                     && v <= v0 + size + margin;
-                if own {
+                if own || known {
                     return;
                 }
             }
