@@ -394,3 +394,35 @@ fn degenerate_inputs_have_no_roots() {
     let none: Option<Hit> = behind.intersect(&ray, 0.0, f64::INFINITY);
     assert!(none.is_none());
 }
+
+#[test]
+fn precision_curve_shows_the_naive_form_failing_with_distance() {
+    use illum::ray::sphere_precision::{precision_curve, PrecisionParams};
+    let p = PrecisionParams {
+        distances: vec![10.0, 1e2, 1e3, 1e4, 1e5],
+        rays: 400,
+        ..PrecisionParams::default()
+    };
+    let curve = precision_curve(&p).unwrap();
+    assert_eq!(curve.len(), 5);
+    for pt in &curve {
+        assert!(pt.rays > 300, "{pt:?}");
+        // The stable form never gets a verdict wrong outside the grazing band, and its near
+        // root is good to a few ε_f32 plus the discriminant's rounding through √Δ.
+        assert_eq!(pt.stable.wrong_verdicts, 0, "{pt:?}");
+        assert!(pt.stable.max_relative_error < 1e-4, "{pt:?}");
+    }
+    // Naive: at distance 10 the cancellation costs little; by 10⁴ the discriminant is noise
+    // (ulp of D² in f32 ≫ r²), so many verdicts are wrong.
+    assert!(curve[0].naive.wrong_verdicts == 0 && curve[0].naive.max_relative_error < 1e-4);
+    assert!(
+        curve[3].naive.wrong_verdicts * 10 > curve[3].rays,
+        "{:?}",
+        curve[3]
+    );
+    assert!(
+        curve[4].naive.wrong_verdicts * 10 > curve[4].rays,
+        "{:?}",
+        curve[4]
+    );
+}

@@ -83,9 +83,11 @@ impl TriangleMesh {
         )
     }
 
-    /// The vertices of triangle `k`.
-    pub fn triangle(&self, k: usize) -> [DVec3; 3] {
-        self.triangles[k].map(|i| self.positions[i as usize])
+    /// The vertices of triangle `k`, `None` for `k` out of range (indices are checked by
+    /// [`TriangleMesh::new`]).
+    pub fn triangle(&self, k: usize) -> Option<[DVec3; 3]> {
+        let t = self.triangles.get(k)?;
+        Some(t.map(|i| self.positions[i as usize]))
     }
 
     /// The per-ray work shared by all triangles: for the watertight test every vertex sheared
@@ -186,7 +188,7 @@ impl Intersect for TriangleMesh {
         }
         counts.triangle += self.triangles.len() as u64;
         let (k, h) = best?;
-        Some(triangle_hit(ray, self.triangle(k), &h, k as u32))
+        Some(triangle_hit(ray, self.triangle(k)?, &h, k as u32))
     }
 }
 

@@ -3,11 +3,13 @@
 //!
 //! - [`ray`] the ray `P = P_0 + s·u` (f32 and f64), [`hit`] what a hit reports, [`counts`] the
 //!   work done and saved;
-//! - [`sphere`] naive (slide 57) and stable (slide 58) in both precisions, [`quadratic`] the
+//! - [`sphere`] naive (slide 57) and stable (slide 58) in both precisions ([`sphere_precision`]
+//!   their error curve in f32 as the sphere moves away), [`quadratic`] the
 //!   stable quadratic, [`quadric`] general quadrics;
 //! - [`plane`], [`polygon`] (front faces, inside-outside test with its step trace),
 //!   [`polyhedron`] (bounding-sphere rejection, slides 59–61);
-//! - [`watertight`] (Woop, Benthin and Wald) beside [`moller_trumbore`], [`mesh`];
+//! - [`watertight`] (Woop, Benthin and Wald) beside [`moller_trumbore`], [`mesh`], [`leaks`] the
+//!   latter's leaks on shared edges of closed meshes;
 //! - [`aabb`] slab test, [`bounding_sphere`];
 //! - [`csg`] union, intersection and difference by ray intervals;
 //! - [`patch`] bicubic Bézier patches by Newton's method with a subdivision fallback;
@@ -26,6 +28,7 @@ pub mod counts;
 pub mod csg;
 pub mod experiments;
 pub mod hit;
+pub mod leaks;
 pub mod mesh;
 pub mod moller_trumbore;
 pub mod offset;
@@ -40,6 +43,7 @@ pub mod ray;
 pub mod real;
 pub mod shape;
 pub mod sphere;
+pub mod sphere_precision;
 pub mod watertight;
 
 pub use aabb::Aabb;

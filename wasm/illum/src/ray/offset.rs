@@ -16,8 +16,8 @@
 use super::real::{Real, Vector};
 
 /// The offset in units of `ε · ‖P‖∞`: large enough for the rounding of the f32 and f64 hit
-/// routines at any magnitude (tested up to 10⁶ in f32 and 10¹² in f64), small enough (about 10⁻¹⁴
-/// relative in f64, 8·10⁻⁶ in f32) to leave no visible gap.
+/// routines at any magnitude (tested with coordinates of 3·10⁴ in f32 and up to 10¹² in f64),
+/// small enough (about 10⁻¹⁴ relative in f64, 8·10⁻⁶ in f32) to leave no visible gap.
 pub const OFFSET_ULPS: f64 = 64.0;
 
 /// The origin for a secondary ray leaving the surface point `p` (normal `n`, either facing) in

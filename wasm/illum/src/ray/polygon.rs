@@ -188,8 +188,9 @@ pub fn inside_outside(
     inside
 }
 
-/// Drops coordinate `axis`, keeping the cyclic order of the other two (so a polygon that is
-/// counter-clockwise seen along +axis stays counter-clockwise).
+/// Drops coordinate `axis` (0, 1, or 2; anything larger drops z), keeping the cyclic order of
+/// the other two (so a polygon that is counter-clockwise seen along +axis stays
+/// counter-clockwise).
 pub fn project(p: DVec3, axis: usize) -> DVec2 {
     match axis {
         0 => DVec2::new(p.y, p.z),

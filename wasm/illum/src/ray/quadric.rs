@@ -183,7 +183,8 @@ impl Quadric {
         }
     }
 
-    /// `Q(p) = xᵀQx`: negative inside the solid, zero on the surface.
+    /// `Q(p) = xᵀQx`: negative inside the solid, zero on the surface (finite for finite `p`
+    /// short of overflow).
     pub fn value(&self, p: DVec3) -> f64 {
         let x = p.extend(1.0);
         x.dot(self.q * x)

@@ -188,7 +188,8 @@ impl Sphere {
     }
 }
 
-/// (longitude/2π ∈ [0, 1), colatitude/π ∈ [0, 1]) of a unit vector, z being the pole.
+/// (longitude/2π ∈ [0, 1), colatitude/π ∈ [0, 1]) of a unit vector, z being the pole. Finite
+/// for any finite input (z is clamped to [−1, 1]; the poles and the zero vector get longitude 0).
 pub fn sphere_uv(n: DVec3) -> DVec2 {
     let phi = n.y.atan2(n.x);
     let u = (if phi < 0.0 { phi + TAU } else { phi }) / TAU;
