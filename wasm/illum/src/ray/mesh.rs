@@ -86,8 +86,9 @@ impl TriangleMesh {
     /// The vertices of triangle `k`, `None` for `k` out of range (indices are checked by
     /// [`TriangleMesh::new`]).
     pub fn triangle(&self, k: usize) -> Option<[DVec3; 3]> {
-        let t = self.triangles.get(k)?;
-        Some(t.map(|i| self.positions[i as usize]))
+        let [i, j, l] = *self.triangles.get(k)?;
+        let p = |i: u32| self.positions.get(i as usize).copied();
+        Some([p(i)?, p(j)?, p(l)?])
     }
 
     /// The per-ray work shared by all triangles: for the watertight test every vertex sheared
@@ -112,12 +113,15 @@ impl TriangleMesh {
         t_min: f64,
         t_max: f64,
     ) -> Option<TriangleHit<f64>> {
-        let [i, j, l] = self.triangles[k].map(|i| i as usize);
+        // Indices are checked by `new`; `get` keeps a mesh edited afterwards from panicking.
+        let [i, j, l] = self.triangles.get(k)?.map(|i| i as usize);
         match prepared {
-            Prepared::Watertight(s) => intersect_sheared(s[i], s[j], s[l], t_min, t_max),
+            Prepared::Watertight(s) => {
+                intersect_sheared(*s.get(i)?, *s.get(j)?, *s.get(l)?, t_min, t_max)
+            }
             Prepared::MollerTrumbore => {
                 let p = &self.positions;
-                moller_trumbore::intersect(ray, p[i], p[j], p[l], t_min, t_max)
+                moller_trumbore::intersect(ray, *p.get(i)?, *p.get(j)?, *p.get(l)?, t_min, t_max)
             }
         }
     }

@@ -354,7 +354,7 @@ impl Polygon {
         }
         let (t1, t2) = self.plane.tangents();
         let p = self.plane.project(p);
-        let rel = p - self.vertices[0];
+        let rel = p - self.vertices.first().copied().unwrap_or(p);
         Some(Hit::at_point(
             ray,
             s,
