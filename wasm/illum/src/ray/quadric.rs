@@ -8,6 +8,11 @@
 //! cylinder's axis, a cone's generator, a paraboloid's axis) `a` vanishes exactly and the
 //! linear root `−c/b` is the one intersection.
 //!
+//! The coefficient `c = oᵀQo` is the value of `Q` at the ray's origin and carries the rounding of
+//! terms as large as `|Q|·|P_0|²`: for an origin far from the quadric compared with its size the
+//! near root loses digits in proportion (the sphere's stable form has the same limit in its
+//! `|ΔP|² − r²`); [`Quadric::refine`] takes the hit point back onto the surface afterwards.
+//!
 //! The *solid* of a quadric is `Q(x) ≤ 0` (inside the ellipsoid, the cylinder, the double cone,
 //! the paraboloid's bowl, the one-sheet hyperboloid's waist, the two-sheet hyperboloid's bowls);
 //! the normal `∇Q = 2·(Q x)_{xyz}` points out of it. Unbounded quadrics can be clipped to a box:
