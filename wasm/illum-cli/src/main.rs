@@ -1,9 +1,11 @@
 //! `illum`: the command-line face of the Illum core. Every subcommand takes `--json` and then
 //! prints exactly one JSON object on stdout; bad input exits with status 2 and one line on stderr.
 
+mod cast;
 mod catalog;
 mod formfactor;
 mod gouraud;
+mod intersect;
 mod radiosity;
 mod render;
 mod report;
@@ -39,6 +41,10 @@ enum Command {
     Formfactor(formfactor::Args),
     /// Solve a radiosity scene (the Cornell box, the furnace or a JSON file).
     Radiosity(radiosity::Args),
+    /// Intersect one ray with one object by the slides' formulas (naive or stable, f32 or f64).
+    Intersect(intersect::Args),
+    /// The closest hit of every ray of a rays file with a scene's objects.
+    Cast(cast::Args),
 }
 
 /// What a subcommand hands back: its JSON object, and the human-readable text for the terminal.
@@ -86,6 +92,8 @@ fn main() -> ExitCode {
         Command::Gouraud(a) => a.json,
         Command::Formfactor(a) => a.json,
         Command::Radiosity(a) => a.json,
+        Command::Intersect(a) => a.json(),
+        Command::Cast(a) => a.json,
     };
     let outcome = std::panic::catch_unwind(|| match &cli.command {
         Command::Render(a) => render::run(a),
@@ -95,6 +103,8 @@ fn main() -> ExitCode {
         Command::Gouraud(a) => gouraud::run(a),
         Command::Formfactor(a) => formfactor::run(a),
         Command::Radiosity(a) => radiosity::run(a),
+        Command::Intersect(a) => intersect::run(a),
+        Command::Cast(a) => cast::run(a),
     });
     match outcome {
         Ok(Ok(out)) => {

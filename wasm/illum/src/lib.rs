@@ -12,6 +12,7 @@ pub mod light;
 pub mod measure;
 pub mod radiosity;
 pub mod raster;
+pub mod ray;
 pub mod sample;
 pub mod scene;
 pub mod shading;

@@ -11,6 +11,7 @@ pub fn all() -> Vec<Experiment> {
         .into_iter()
         .chain(shading_compare::all())
         .chain(crate::radiosity::experiments())
+        .chain(crate::ray::experiments())
         .collect()
 }
 
@@ -18,6 +19,9 @@ pub fn all() -> Vec<Experiment> {
 /// widget sends its state) where the experiment uses them; an unknown name or bad parameters are
 /// an error.
 pub fn by_name(name: &str, params_json: &str) -> Result<Experiment, Error> {
+    if let Some(e) = crate::ray::experiments::by_name(name, params_json) {
+        return e;
+    }
     match name {
         LAMBERT_SUPERSAMPLING => Ok(lambert_supersampling(&crate::spec::parse(
             LAMBERT_SUPERSAMPLING,
