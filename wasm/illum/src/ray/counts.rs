@@ -57,6 +57,11 @@ counts! {
     /// CSG right operands not evaluated because the left one already decided the result (an
     /// empty left side of an intersection or a difference).
     saved_by_csg_short_circuit,
+    /// Slab tests of the bounding boxes of acceleration-structure nodes (BVH children, octree
+    /// nodes), see [`super::accel`].
+    node_box,
+    /// Cells of a regular grid or leaves of an octree that a traversal stepped through.
+    cell,
 }
 
 /// A kind of work that was left out, how often, and why.
@@ -68,6 +73,13 @@ pub struct SkippedWork {
 }
 
 impl Counts {
+    /// The ray–primitive intersection tests performed: tests of objects and of their parts
+    /// (spheres, planes and polygons, triangles, boxes, quadrics, patches), not of bounding
+    /// volumes or of acceleration-structure nodes and cells.
+    pub fn primitive_tests(&self) -> u64 {
+        self.sphere + self.plane + self.triangle + self.aabb + self.quadric + self.patch
+    }
+
     /// The saved work with its reasons, leaving out reasons that saved nothing.
     pub fn skipped(&self) -> Vec<SkippedWork> {
         [

@@ -10,7 +10,8 @@
 //!   [`polyhedron`] (bounding-sphere rejection, slides 59–61);
 //! - [`watertight`] (Woop, Benthin and Wald) beside [`moller_trumbore`], [`mesh`], [`leaks`] the
 //!   latter's leaks on shared edges of closed meshes;
-//! - [`aabb`] slab test, [`bounding_sphere`];
+//! - [`aabb`] slab test, [`bounding_sphere`]; [`accel`] the structures that reduce the tests
+//!   (bounding-volume hierarchy, regular grid, octree) behind one [`Aggregate`] interface;
 //! - [`csg`] union, intersection and difference by ray intervals;
 //! - [`patch`] bicubic Bézier patches by Newton's method with a subdivision fallback;
 //! - [`shape`] the closed set of all of them, [`closest_hit`] over a list;
@@ -23,6 +24,7 @@
 //! it (outwards for solids) and `front` tells whether the ray arrives on that side.
 
 pub mod aabb;
+pub mod accel;
 pub mod bounding_sphere;
 pub mod counts;
 pub mod csg;
@@ -47,6 +49,7 @@ pub mod sphere_precision;
 pub mod watertight;
 
 pub use aabb::Aabb;
+pub use accel::{Accelerated, Aggregate, Structure};
 pub use bounding_sphere::BoundingSphere;
 pub use counts::{Counts, SkippedWork};
 pub use csg::{Csg, Op, Solid};
