@@ -1,10 +1,15 @@
-//! `illum cast --scene FILE.json --rays FILE [--json]`: the closest hit with `t > 0` of every
-//! ray in the rays file (one ray per line, `ox oy oz dx dy dz`, any non-zero direction length),
-//! in order, over the scene's objects by brute force; meshes use the watertight test.
+//! `illum cast --scene FILE.json --rays FILE [--accel none|bvh|grid|octree] [--json]`: the
+//! closest hit with `t > 0` of every ray in the rays file (one ray per line, `ox oy oz dx dy dz`,
+//! any non-zero direction length), in order, over the scene's objects; meshes use the
+//! watertight test. `--accel` picks the acceleration structure (`none`: brute force); without
+//! it the plan picks one by the scene's size. Every structure gives exactly brute force's hits.
 //!
-//! Prints `{"hits": [{"t": t, "object": i, "primitive": j} or null, …]}`: `object` indexes the
-//! scene's `objects`, `primitive` is the triangle of a mesh (0 for other objects), `t` is in units
-//! of the ray's direction. A malformed line exits 2 naming its line number.
+//! Prints `{"hits": [{"t": t, "object": i, "primitive": j} or null, …], "tests": n, "seconds":
+//! s, "accel": a, "build_seconds": b}`: `object` indexes the scene's `objects`, `primitive` is
+//! the triangle of a mesh (0 for other objects), `t` is in units of the ray's direction; `tests`
+//! counts the ray–primitive intersection tests, `seconds` the casting (not reading the files,
+//! not building the structure: `build_seconds`). A malformed line exits 2 naming its line
+//! number.
 //!
 //! The scene is read by [`load_shapes`], which understands the part of the scene format that
 //! casting needs — `objects` of type `sphere {center, radius}` and `mesh {positions, indices}`
@@ -15,7 +20,9 @@
 
 use crate::Output;
 use glam::DVec3;
-use illum::ray::{closest_hit, Counts, Ray64, Shape, Sphere, TriangleMesh};
+use illum::ray::accel::parallel::{self, CastHit};
+use illum::ray::accel::{choose, primitive_count, Accelerated, Structure};
+use illum::ray::{Counts, Ray64, Shape, Sphere, TriangleMesh};
 use serde_json::{json, Map, Value};
 use std::path::{Path, PathBuf};
 
@@ -27,9 +34,34 @@ pub struct Args {
     /// The rays file: one ray per line, `ox oy oz dx dy dz`.
     #[arg(long)]
     pub rays: PathBuf,
+    /// The acceleration structure (default: the plan's choice for the scene's size).
+    #[arg(long, value_parser = ["none", "bvh", "grid", "octree"])]
+    pub accel: Option<String>,
     /// Print one JSON object instead of one line per ray.
     #[arg(long)]
     pub json: bool,
+}
+
+/// The structure `--accel` names, or the plan's for `shapes`.
+pub fn structure(accel: &Option<String>, shapes: &[Shape]) -> Result<Structure, String> {
+    match accel {
+        Some(name) => Structure::parse(name).map_err(|e| format!("--{e}")),
+        None => Ok(choose(primitive_count(shapes)).structure),
+    }
+}
+
+/// The scene built with `structure`, and the seconds the build took.
+pub fn build(shapes: Vec<Shape>, structure: Structure) -> (Accelerated, f64) {
+    let t0 = std::time::Instant::now();
+    let a = Accelerated::build(shapes, structure);
+    (a, t0.elapsed().as_secs_f64())
+}
+
+/// Reads the rays file.
+pub fn load_rays(path: &Path) -> Result<Vec<Ray64>, String> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("--rays: cannot read {}: {e}", path.display()))?;
+    parse_rays(&text)
 }
 
 /// The scene file's objects as shapes, in file order.
@@ -169,29 +201,25 @@ pub fn parse_rays(text: &str) -> Result<Vec<Ray64>, String> {
 
 pub fn run(a: &Args) -> Result<Output, String> {
     let shapes = load_shapes(&a.scene)?;
-    let text = std::fs::read_to_string(&a.rays)
-        .map_err(|e| format!("--rays: cannot read {}: {e}", a.rays.display()))?;
-    let rays = parse_rays(&text)?;
-    let mut counts = Counts::default();
-    let hits: Vec<Option<(f64, u32, u32)>> = rays
-        .iter()
-        .map(|r| {
-            closest_hit(&shapes, r, 0.0, f64::INFINITY, &mut counts)
-                .map(|h| (h.t, h.object, h.primitive))
-        })
-        .collect();
+    let rays = load_rays(&a.rays)?;
+    let structure = structure(&a.accel, &shapes)?;
+    let (scene, build_seconds) = build(shapes, structure);
+    let t0 = std::time::Instant::now();
+    let (hits, counts): (Vec<Option<CastHit>>, Counts) = parallel::cast(&scene, &rays, 1);
+    let seconds = t0.elapsed().as_secs_f64();
     let mut out_text = String::new();
     for h in &hits {
         match h {
-            Some((t, o, p)) => out_text += &format!("{t} {o} {p}\n"),
+            Some(h) => out_text += &format!("{} {} {}\n", h.t, h.object, h.primitive),
             None => out_text += "miss\n",
         }
     }
     let json = json!({
-        "hits": hits
-            .iter()
-            .map(|h| h.map(|(t, o, p)| json!({"t": t, "object": o, "primitive": p})))
-            .collect::<Vec<_>>(),
+        "hits": hits,
+        "tests": counts.primitive_tests(),
+        "seconds": seconds,
+        "accel": structure.name(),
+        "build_seconds": build_seconds,
     });
     Ok(Output {
         json,

@@ -7,6 +7,8 @@ mod formfactor;
 mod gouraud;
 mod intersect;
 mod radiosity;
+mod raybench;
+mod raydef;
 mod render;
 mod report;
 mod trace;
@@ -45,6 +47,10 @@ enum Command {
     Intersect(intersect::Args),
     /// The closest hit of every ray of a rays file with a scene's objects.
     Cast(cast::Args),
+    /// Rays per second of casting a rays file into a scene (best of several runs).
+    Raybench(raybench::Args),
+    /// Write the bunny scene and the rays of raydef.json, the benchmark of ray casting.
+    Raydef(raydef::Args),
 }
 
 /// What a subcommand hands back: its JSON object, and the human-readable text for the terminal.
@@ -94,6 +100,8 @@ fn main() -> ExitCode {
         Command::Radiosity(a) => a.json,
         Command::Intersect(a) => a.json(),
         Command::Cast(a) => a.json,
+        Command::Raybench(a) => a.json,
+        Command::Raydef(a) => a.json,
     };
     let outcome = std::panic::catch_unwind(|| match &cli.command {
         Command::Render(a) => render::run(a),
@@ -105,6 +113,8 @@ fn main() -> ExitCode {
         Command::Radiosity(a) => radiosity::run(a),
         Command::Intersect(a) => intersect::run(a),
         Command::Cast(a) => cast::run(a),
+        Command::Raybench(a) => raybench::run(a),
+        Command::Raydef(a) => raydef::run(a),
     });
     match outcome {
         Ok(Ok(out)) => {

@@ -1,6 +1,7 @@
 //! `illum cast`: closest hits against closed forms on a small scene, errors naming the line or
 //! the field, and the Stanford bunny under the 512 × 512 rays of `raydef.json`, of which exactly
-//! 110,668 hit (the count its README publishes).
+//! 110,668 hit (the count its README publishes); every `--accel` structure against brute force,
+//! `illum raydef` and `illum raybench`.
 
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
@@ -231,4 +232,98 @@ fn bunny_primary_rays_hit_110668_times() {
         let t = h["t"].as_f64().unwrap();
         assert!(t > 10.0 && t < 30.0, "{t}");
     }
+}
+
+/// Runs `illum` with `args` and the one JSON object it prints.
+fn json_of(args: &[&str]) -> Value {
+    let out = illum(args);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_str(String::from_utf8(out.stdout).unwrap().trim()).unwrap()
+}
+
+#[test]
+fn every_structure_casts_brute_forces_hits() {
+    let dir = std::env::temp_dir().join(format!("illum-accel-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (scene, rays) = (dir.join("bunny.json"), dir.join("bunny.rays"));
+    let (s, r) = (scene.to_str().unwrap(), rays.to_str().unwrap());
+    let written = json_of(&["raydef", "--scene", s, "--rays", r, "--json"]);
+    assert_eq!(written["ray_count"], 262_144);
+    assert_eq!(written["expected_hits"], 110_668);
+    // The rays `illum raydef` writes are the ones this test derives from raydef.json itself.
+    assert_eq!(std::fs::read_to_string(&rays).unwrap(), raydef_rays().0);
+    // Every 37th ray, brute force against each structure.
+    let some: String = std::fs::read_to_string(&rays)
+        .unwrap()
+        .lines()
+        .step_by(37)
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let few = temp("few.rays", &some);
+    let f = few.to_str().unwrap();
+    let brute = json_of(&[
+        "cast", "--scene", s, "--rays", f, "--accel", "none", "--json",
+    ]);
+    assert_eq!(brute["accel"], "none");
+    let n = brute["hits"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|h| !h.is_null())
+        .count();
+    assert!(n > 2000, "{n}");
+    for accel in ["bvh", "grid", "octree"] {
+        let v = json_of(&[
+            "cast", "--scene", s, "--rays", f, "--accel", accel, "--json",
+        ]);
+        assert_eq!(v["hits"], brute["hits"], "{accel}");
+        assert_eq!(v["accel"], accel);
+        assert!(v["seconds"].as_f64().unwrap() >= 0.0);
+        let (tests, all) = (
+            v["tests"].as_u64().unwrap(),
+            brute["tests"].as_u64().unwrap(),
+        );
+        assert!(
+            tests * 100 < all,
+            "{accel}: {tests} tests against brute force's {all}"
+        );
+    }
+    // Without --accel the plan picks a BVH for the bunny's 3,674 triangles.
+    let planned = json_of(&["cast", "--scene", s, "--rays", f, "--json"]);
+    assert_eq!(planned["accel"], "bvh");
+    // raybench: the whole ray set, all its fields, on two threads.
+    let b = json_of(&[
+        "raybench",
+        "--scene",
+        s,
+        "--rays",
+        r,
+        "--threads",
+        "2",
+        "--json",
+    ]);
+    assert_eq!(b["rays"], 262_144);
+    assert_eq!(b["hits"], 110_668);
+    for k in ["seconds", "rays_per_second", "build_seconds"] {
+        assert!(b[k].as_f64().unwrap() > 0.0, "{k}");
+    }
+    assert_eq!(b["threads"], 2);
+    // A malformed line of the rays file names its line.
+    let bad = temp("bad.rays", "0 5 20 0 0 -1\n0 5 20 0 0\n");
+    let out = illum(&[
+        "raybench",
+        "--scene",
+        s,
+        "--rays",
+        bad.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("line 2"));
+    let out = illum(&["cast", "--scene", s, "--rays", f, "--accel", "kd-tree"]);
+    assert_eq!(out.status.code(), Some(2));
 }

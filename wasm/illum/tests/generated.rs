@@ -5,7 +5,8 @@
 
 use illum::catalog::{self, catalog};
 use illum::raster::{gouraud, phong, profile};
-use illum::{image, light, measure, raster, scene, shading, spec};
+use illum::ray::accel::{compare, grid_trace, objects, octree, octree_view};
+use illum::{image, light, measure, raster, ray, scene, shading, spec};
 use std::path::PathBuf;
 use ts_rs::{Config, TS};
 
@@ -45,6 +46,14 @@ fn typescript() -> String {
         catalog::GouraudRequest, catalog::NormalsRequest, catalog::ProfileRequest,
         catalog::LambertLight, catalog::HighlightLight, catalog::LightAnswer,
         catalog::TessellationRequest, catalog::MeshData,
+        ray::accel::Structure, ray::accel::Choice, catalog::Pick, catalog::Raycast,
+        catalog::RaycastWork, catalog::RaycastStats, catalog::AccelCompare,
+        compare::Method, compare::MethodFigures, compare::CompareFigures,
+        grid_trace::GridCase, grid_trace::GridTraversalRequest, grid_trace::GridFace,
+        grid_trace::TrialPlane, grid_trace::GridStep, grid_trace::GridTraversal,
+        octree_view::OctreeViewRequest, octree::OctNode, octree::OctreeStats,
+        objects::Octahedron, octree_view::LeafVisit, octree_view::ViewHit,
+        octree_view::OctreeView,
     ];
     let mut out = String::from(
         "// Generated from the Rust types of the core by `cargo test -p illum --test generated`\n\

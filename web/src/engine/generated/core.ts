@@ -397,3 +397,209 @@ point: [number, number, number] | null, normal: [number, number, number] | null,
 export type TessellationRequest = { scene: PolygonScene, };
 
 export type MeshData = { positions: Array<number>, normals: Array<number>, indices: Array<number>, };
+
+export type Structure = "none" | "bvh" | "grid" | "octree";
+
+export type Choice = { structure: Structure, primitives: number, crossover: number, 
+/**
+ * Empty when a structure is built; otherwise the skipped acceleration pass with its reason.
+ */
+skipped: Array<Skipped>, };
+
+export type Pick = "plan" | "none" | "bvh" | "grid" | "octree";
+
+export type Raycast = { structure: Pick, };
+
+export type RaycastWork = { rays: number, hits: number, 
+/**
+ * Ray–primitive tests.
+ */
+tests: number, node_boxes: number, cells: number, };
+
+export type RaycastStats = { structure: Structure, plan: Choice, primitives: number, 
+/**
+ * Building the structure, in this worker's session (kept for the next frames).
+ */
+build_ms: number, memory_bytes: number, work: RaycastWork, skipped: Array<Skipped>, };
+
+export type AccelCompare = { 
+/**
+ * Objects in the scene (eight triangles each).
+ */
+objects: number, seed: number, };
+
+export type Method = "brute-force" | "bounding-volumes" | "bvh" | "grid" | "octree";
+
+export type MethodFigures = { method: Method, 
+/**
+ * Ray–primitive and bounding-volume tests per ray.
+ */
+tests_per_ray: number, 
+/**
+ * Node boxes and cells per ray.
+ */
+steps_per_ray: number, 
+/**
+ * The frame's casting time (of the rays cast) and per ray.
+ */
+ms: number, us_per_ray: number, 
+/**
+ * Building the structure (0 for the brute forces), as long as it took in this session.
+ */
+build_ms: number, rays_cast: number, hits: number, 
+/**
+ * Every hit equal to the BVH's.
+ */
+agree: boolean, };
+
+export type CompareFigures = { objects: number, triangles: number, rays: number, methods: Array<MethodFigures>, 
+/**
+ * The tests per ray that the heat images show at full brightness.
+ */
+heat_max: number, ladder: Array<number>, };
+
+export type GridCase = "custom" | "zero-component" | "on-boundary" | "outside" | "corner" | "corner-sectors";
+
+export type GridTraversalRequest = { case: GridCase, 
+/**
+ * Cells along x, y, z.
+ */
+dims: [number, number, number], 
+/**
+ * The ray of the custom case, in grid units.
+ */
+origin: [number, number, number], direction: [number, number, number], };
+
+export type GridFace = { axis: number, 
+/**
+ * `N_k`: `(±1, 0, 0)`, `(0, ±1, 0)` or `(0, 0, ±1)`.
+ */
+normal: [number, number, number], d: number, u_dot_n: number, n_dot_p: number, 
+/**
+ * `u·N_k > 0`: the ray can leave through it.
+ */
+potential: boolean, 
+/**
+ * `s_k = (−D_k − N_k·P_in)/(N_k·u)` for a potential face.
+ */
+s: number | null, };
+
+export type TrialPlane = { 
+/**
+ * `m`: the axis of `u`'s largest component; the plane is its potential exit face.
+ */
+axis: number, 
+/**
+ * The two other axes `a, b`.
+ */
+axes: [number, number], s: number, 
+/**
+ * `P_in + s_m·u`, in the plane.
+ */
+point: [number, number, number], 
+/**
+ * 0–8 (see the module comment).
+ */
+sector: number, 
+/**
+ * `done` (sector 0), `side clear` (1–4) or `extra calculation` (5–8).
+ */
+verdict: string, 
+/**
+ * Sectors 5–8: the two side faces whose `s_k` decide.
+ */
+extra: Array<GridFace>, 
+/**
+ * The exit axes it finds.
+ */
+exit: Array<number>, };
+
+export type GridStep = { cell: [number, number, number], t_in: number, t_out: number, p_in: [number, number, number], p_out: [number, number, number], 
+/**
+ * The six faces, `−x, +x, −y, +y, −z, +z`.
+ */
+faces: Array<GridFace>, 
+/**
+ * The axes of the exit face(s): the smallest `s_k` (several through an edge or corner).
+ */
+exit: Array<number>, 
+/**
+ * The ray leaves the grid here.
+ */
+last: boolean, 
+/**
+ * `tMax` and `tDelta` per axis on entering the cell (`null`: `∞`, a zero component).
+ */
+t_max: [number | null, number | null, number | null], t_delta: [number | null, number | null, number | null], trial: TrialPlane | null, };
+
+export type GridTraversal = { case: GridCase, dims: [number, number, number], 
+/**
+ * The ray traversed (the case's, or the request's own).
+ */
+origin: [number, number, number], direction: [number, number, number], 
+/**
+ * Where the ray enters and leaves the grid (`t`), when it meets it at all.
+ */
+enter: number | null, leave: number | null, steps: Array<GridStep>, 
+/**
+ * Cells whose trial exit point fell into a corner sector (5–8).
+ */
+extra_calculations: number, 
+/**
+ * The trial plane found the smallest `s_k`'s faces in every cell.
+ */
+agree: boolean, };
+
+export type OctreeViewRequest = { objects: number, seed: number, 
+/**
+ * Objects gathered around a few centres (where an octree adapts) or spread evenly.
+ */
+clustered: boolean, 
+/**
+ * A node holding more objects than this is divided…
+ */
+leaf: number, 
+/**
+ * …down to this depth.
+ */
+depth: number, 
+/**
+ * The ray, in the scene's units (the objects fill `[−1, 1]³`).
+ */
+origin: [number, number, number], direction: [number, number, number], };
+
+export type OctNode = { min: [number, number, number], size: number, depth: number, 
+/**
+ * First child, or 0 for a leaf.
+ */
+first: number, 
+/**
+ * A leaf's primitives: `items[start .. start + count]`.
+ */
+start: number, count: number, };
+
+export type OctreeStats = { nodes: number, leaves: number, depth: number, references: number, };
+
+export type Octahedron = { center: [number, number, number], radius: number, };
+
+export type LeafVisit = { 
+/**
+ * Index into the trace's `nodes`.
+ */
+node: number, t_in: number, t_out: number, 
+/**
+ * Objects tested here (not those tested in an earlier leaf already).
+ */
+tested: Array<number>, 
+/**
+ * The nearest hit so far changed in this leaf.
+ */
+found: boolean, };
+
+export type ViewHit = { t: number, object: number, point: [number, number, number], };
+
+export type OctreeView = { nodes: Array<OctNode>, objects: Array<Octahedron>, visits: Array<LeafVisit>, hit: ViewHit | null, stats: OctreeStats, 
+/**
+ * Object tests of the walk, and brute force's (every object).
+ */
+tests: number, brute_tests: number, origin: [number, number, number], direction: [number, number, number], };

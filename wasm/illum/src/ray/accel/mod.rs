@@ -9,9 +9,11 @@
 //!   [`ShapeSet`] holds a scene's shapes with its meshes split into triangles;
 //! - [`bvh`] the bounding-volume hierarchy (binned SAH, four boxes per node in f32 so that one
 //!   SIMD slab test checks them all), [`grid`] the regular grid with the incremental traversal
-//!   of slides 67–68, [`traversal`] its step trace with the trial exit plane of slide 69,
-//!   [`octree`] the octree, [`plan`] when a structure pays off, [`raydef`] the benchmark rays,
-//!   [`objects`] the scene of the comparison widget, [`parallel`] casting on several threads.
+//!   of slides 67–68 ([`traversal`]), [`grid_trace`] its step trace with the trial exit plane
+//!   of slide 69,
+//!   [`octree`] the octree ([`octree_view`] its trace for the widget), [`plan`] when a
+//!   structure pays off, [`raydef`] the benchmark rays, [`objects`] and [`compare`] the scene
+//!   and the side-by-side comparison of the widget, [`parallel`] casting on several threads.
 //!
 //! **Exactness.** Every structure returns exactly the hit brute force returns: the same `t`, and
 //! of several primitives hit at that same `t` the one brute force tests first (the smallest
@@ -20,9 +22,12 @@
 //! primitives' own, run in the same precision on the same ray.
 
 pub mod bvh;
+pub mod compare;
 pub mod grid;
+pub mod grid_trace;
 pub mod objects;
 pub mod octree;
+pub mod octree_view;
 pub mod parallel;
 pub mod plan;
 pub mod primitives;
@@ -271,6 +276,22 @@ impl<P: Primitives> Aggregate for Built<P> {
     }
 }
 
+/// The primitives a structure over `shapes` is built over: a mesh's triangles one by one,
+/// every other shape with finite bounds as one (what the plan counts).
+pub fn primitive_count(shapes: &[Shape]) -> usize {
+    shapes
+        .iter()
+        .map(|s| match s {
+            Shape::Mesh(m) => m.triangles.len(),
+            Shape::Triangle(_) => 1,
+            other => {
+                let b = other.bounds();
+                (b.is_finite() && !b.is_empty()) as usize
+            }
+        })
+        .sum()
+}
+
 /// A scene of shapes ready to be traced: brute force over the list, or a structure over its
 /// bounded primitives with the unbounded ones (planes, infinite quadrics) tested by every ray.
 /// Hits report `object` (the index into the shapes given) and `primitive` as
@@ -298,8 +319,7 @@ impl Accelerated {
 
     /// The structure chosen by the [`plan`] for this many primitives, built.
     pub fn planned(shapes: Vec<Shape>) -> (Accelerated, Choice) {
-        let (set, _) = ShapeSet::new(&shapes);
-        let choice = choose(set.len());
+        let choice = choose(primitive_count(&shapes));
         (Accelerated::build(shapes, choice.structure), choice)
     }
 
@@ -310,14 +330,6 @@ impl Accelerated {
     /// Bytes the structure holds (0 for brute force).
     pub fn memory_bytes(&self) -> usize {
         self.built.as_ref().map_or(0, Built::memory_bytes)
-    }
-
-    /// The primitives a structure is built over (triangles count one by one).
-    pub fn primitive_count(&self) -> usize {
-        self.built.as_ref().map_or_else(
-            || ShapeSet::new(&self.shapes).0.len(),
-            |b| b.primitives().len(),
-        )
     }
 
     /// The nearest hit among the unbounded shapes, `object` set.

@@ -1,0 +1,253 @@
+//! The catalog's entries for reducing intersection calculations (slides 63–69): the bunny ray
+//! cast by a structure of choice (in bands, so the worker pool shares a frame), the side-by-side
+//! comparison of brute force, bounding volumes, BVH, grid and octree, and the step traces of the
+//! grid traversal and the octree.
+
+use super::{Rendered, SceneEntry, Screen, Session, TraceEntry};
+use crate::error::Error;
+use crate::image::RgbaImage;
+use crate::ray::accel::compare::{self, CompareFigures};
+use crate::ray::accel::grid_trace::{self, GridTraversalRequest};
+use crate::ray::accel::objects::Objects;
+use crate::ray::accel::octree_view::{self, OctreeViewRequest};
+use crate::ray::accel::raydef::{bunny, RayDef};
+use crate::ray::accel::{choose, Accelerated, Aggregate, Bvh, Choice, Grid, Octree, Structure};
+use crate::ray::counts::Counts;
+use crate::ray::shape::Shape;
+use crate::scene::Skipped;
+use crate::spec::{choice, field, integer, object, Kind, Params};
+use serde::{Deserialize, Serialize};
+use std::cell::Cell;
+use std::rc::Rc;
+
+pub(super) fn scenes() -> Vec<SceneEntry> {
+    vec![
+        SceneEntry::new::<Raycast>(
+            "raycast",
+            "the Stanford bunny under the primary rays of data/raydef.json, cast through a BVH, grid or octree or by brute force",
+            &["image"],
+            true,
+            raycast,
+        ),
+        SceneEntry::new::<AccelCompare>(
+            "accel-compare",
+            "brute force, bounding volumes, BVH, grid and octree on n small objects: tests per ray, time and a heat image of the tests per pixel each",
+            &["scene", "brute-force", "bounding-volumes", "bvh", "grid", "octree"],
+            false,
+            accel_compare,
+        ),
+    ]
+}
+
+pub(super) fn traces() -> Vec<TraceEntry> {
+    vec![
+        TraceEntry::new::<GridTraversalRequest, _>(
+            "grid-traversal",
+            "the incremental grid traversal of slides 67–69 cell by cell: potential exit faces, s_k, tMax/tDelta and the trial exit plane's sectors",
+            |_, r| grid_trace::trace(&r),
+        ),
+        TraceEntry::new::<OctreeViewRequest, _>(
+            "octree-view",
+            "the octree of a scene of objects and the leaves one ray visits front to back",
+            |_, r| octree_view::trace(&r),
+        ),
+    ]
+}
+
+/// How `raycast` picks its structure.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, ts_rs::TS)]
+#[serde(rename_all = "snake_case")]
+pub enum Pick {
+    /// What the plan chooses for the scene's size.
+    #[default]
+    Plan,
+    None,
+    Bvh,
+    Grid,
+    Octree,
+}
+
+/// The parameters of `raycast`.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize, ts_rs::TS)]
+#[serde(default, deny_unknown_fields)]
+pub struct Raycast {
+    pub structure: Pick,
+}
+
+impl Params for Raycast {
+    fn spec() -> Kind {
+        object(vec![field(
+            "structure",
+            choice(&["plan", "none", "bvh", "grid", "octree"]),
+        )])
+    }
+}
+
+/// Work of one band of `raycast` (adds up over the bands of a frame).
+#[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, ts_rs::TS)]
+pub struct RaycastWork {
+    pub rays: u64,
+    pub hits: u64,
+    /// Ray–primitive tests.
+    pub tests: u64,
+    pub node_boxes: u64,
+    pub cells: u64,
+}
+
+/// What `raycast` did.
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
+pub struct RaycastStats {
+    pub structure: Structure,
+    pub plan: Choice,
+    pub primitives: u64,
+    /// Building the structure, in this worker's session (kept for the next frames).
+    pub build_ms: f64,
+    pub memory_bytes: u64,
+    pub work: RaycastWork,
+    pub skipped: Vec<Skipped>,
+}
+
+/// A structure kept in the session with the time its build took.
+struct Timed<T> {
+    value: T,
+    ms: Cell<f64>,
+}
+
+/// `build()` under `key` in the session, timed when it is built now.
+fn timed<T: 'static>(
+    session: &mut Session,
+    key: &str,
+    build: impl FnOnce() -> T,
+) -> Result<Rc<Timed<T>>, Error> {
+    let t0 = session.now();
+    let fresh = Cell::new(false);
+    let out = session.cached(key, || {
+        fresh.set(true);
+        Ok(Timed {
+            value: build(),
+            ms: Cell::new(0.0),
+        })
+    })?;
+    if fresh.get() {
+        out.ms.set((session.now() - t0) * 1e3);
+    }
+    Ok(out)
+}
+
+fn raycast(session: &mut Session, p: Raycast, screen: &Screen) -> Result<Rendered, Error> {
+    let rows = screen.rows()?;
+    let mesh = session.cached("raycast:bunny", bunny)?;
+    let plan = choose(mesh.triangles.len());
+    let structure = match p.structure {
+        Pick::Plan => plan.structure,
+        Pick::None => Structure::None,
+        Pick::Bvh => Structure::Bvh,
+        Pick::Grid => Structure::Grid,
+        Pick::Octree => Structure::Octree,
+    };
+    let scene = timed(
+        session,
+        &format!("raycast:bunny:{}", structure.name()),
+        || Accelerated::build(vec![Shape::Mesh((*mesh).clone())], structure),
+    )?;
+    let def = RayDef::get();
+    let mut img = RgbaImage::new(screen.width, rows.len());
+    let mut counts = Counts::default();
+    let mut hits = 0;
+    for (y, row) in rows.range().enumerate() {
+        for col in 0..screen.width {
+            let ray = def.ray(col, row, screen.width, screen.height);
+            let rgb = match scene
+                .value
+                .closest_hit(&ray, 0.0, f64::INFINITY, &mut counts)
+            {
+                Some(h) => {
+                    hits += 1;
+                    let s = (0.15 + 0.85 * h.normal.dot(ray.direction).abs()) as f32;
+                    [s, s * 0.93, s * 0.84]
+                }
+                None => [0.07, 0.08, 0.11],
+            };
+            img.set_rgb(col, y as u32, rgb);
+        }
+    }
+    let stats = RaycastStats {
+        structure,
+        primitives: mesh.triangles.len() as u64,
+        build_ms: scene.ms.get(),
+        memory_bytes: scene.value.memory_bytes() as u64,
+        work: RaycastWork {
+            rays: (rows.len() * screen.width) as u64,
+            hits,
+            tests: counts.primitive_tests(),
+            node_boxes: counts.node_box,
+            cells: counts.cell,
+        },
+        skipped: if p.structure == Pick::Plan {
+            plan.skipped.clone()
+        } else {
+            Vec::new()
+        },
+        plan,
+    };
+    Ok(Rendered {
+        images: vec![img],
+        stats: serde_json::to_value(stats).map_err(|e| Error::Invalid(e.to_string()))?,
+    })
+}
+
+/// The parameters of `accel-compare`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ts_rs::TS)]
+#[serde(default, deny_unknown_fields)]
+pub struct AccelCompare {
+    /// Objects in the scene (eight triangles each).
+    pub objects: u32,
+    pub seed: u32,
+}
+
+impl Default for AccelCompare {
+    fn default() -> Self {
+        AccelCompare {
+            objects: 1000,
+            seed: 1,
+        }
+    }
+}
+
+impl Params for AccelCompare {
+    fn spec() -> Kind {
+        object(vec![
+            field("objects", integer(10, 100_000)),
+            field("seed", integer(0, 1_000_000)),
+        ])
+    }
+}
+
+fn accel_compare(
+    session: &mut Session,
+    p: AccelCompare,
+    screen: &Screen,
+) -> Result<Rendered, Error> {
+    screen.rows()?;
+    let (n, seed) = (p.objects as usize, p.seed as u64);
+    let key = |what: &str| format!("accel-compare:{what}:{n}:{seed}");
+    let objects = session.cached(&key("objects"), || Ok(Objects::random(n, seed, false)))?;
+    let bvh = timed(session, &key("bvh"), || Bvh::build((*objects).clone()))?;
+    let grid = timed(session, &key("grid"), || Grid::build((*objects).clone()))?;
+    let octree = timed(session, &key("octree"), || {
+        Octree::build((*objects).clone())
+    })?;
+    let scene = compare::Scene {
+        objects: &objects,
+        bvh: &bvh.value,
+        grid: &grid.value,
+        octree: &octree.value,
+        build_ms: [bvh.ms.get(), grid.ms.get(), octree.ms.get()],
+    };
+    let (images, figures): (Vec<RgbaImage>, CompareFigures) =
+        compare::compare(&scene, screen.width, screen.height, session.clock());
+    Ok(Rendered {
+        images,
+        stats: serde_json::to_value(figures).map_err(|e| Error::Invalid(e.to_string()))?,
+    })
+}
