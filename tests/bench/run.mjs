@@ -1,14 +1,17 @@
-// npm run bench: frame times in Debian's chromium against the production build, with the peer a
+// npm run bench: frame times in Debian's chromium against the production build, with the peers a
 // user would pick instead measured in the same run (three.js drawing the same teapot on
-// Chromium's SwiftShader WebGL). Prints median, min and max over many frames; with --json, the
-// last line is one JSON object holding every figure printed. Nothing is asserted: these are
-// measurements, not tests.
+// Chromium's SwiftShader WebGL; three-mesh-bvh casting the same rays into the same bunny).
+// Prints median, min and max over many frames; with --json, the last line is one JSON object
+// holding every figure printed. Nothing is asserted: these are measurements, not tests.
 import { chromium } from '@playwright/test';
 import { spawn } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
 const FRAMES = Number(process.env.BENCH_FRAMES ?? 120);
+// BENCH_ONLY=raycast,teapot runs only those sections (navigation, lambert, teapot, compare, raycast).
+const ONLY = process.env.BENCH_ONLY?.split(',');
+const want = (section) => !ONLY || ONLY.includes(section);
 const JSON_OUT = process.argv.includes('--json');
 const port = 4174;
 const mount = '/bench/';
@@ -16,6 +19,8 @@ const server = spawn(process.execPath, ['tests/serve.mjs', String(port), mount],
 await new Promise((resolve) => server.stdout.once('data', resolve));
 const base = `http://127.0.0.1:${port}${mount}`;
 const threeDir = fileURLToPath(new URL('../../node_modules/three/build/', import.meta.url));
+const bvhDir = fileURLToPath(new URL('../../node_modules/three-mesh-bvh/build/', import.meta.url));
+const data = (f) => JSON.parse(readFileSync(fileURLToPath(new URL(`../../wasm/illum/data/${f}`, import.meta.url)), 'utf8'));
 
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
@@ -39,6 +44,11 @@ async function openPage(hash) {
     const file = new URL(route.request().url()).pathname.split('/').pop();
     route.fulfill({ contentType: 'text/javascript', body: readFileSync(threeDir + file) });
   });
+  // three-mesh-bvh imports the bare specifier 'three': point it at the module served above.
+  await page.route(`${base}three-mesh-bvh/**`, (route) => {
+    const body = readFileSync(bvhDir + 'index.module.js', 'utf8').replace(/from 'three'/g, `from '${base}three/three.module.js'`);
+    route.fulfill({ contentType: 'text/javascript', body });
+  });
   await page.goto(`${base}${hash}`);
   await page.waitForFunction(() => window.illum?.engine);
   return page;
@@ -47,21 +57,23 @@ async function openPage(hash) {
 try {
   // 1. Navigation to first widget ready, on a fresh page each time (cold start: deck, wasm, worker).
   const ready = [];
-  for (let i = 0; i < 5; i++) {
+  for (let i = 0; i < (want('navigation') ? 5 : 0); i++) {
     const page = await openPage('#/10');
     await page.waitForFunction(() => document.querySelector('[data-widget=lambert-sphere]')?.getAttribute('data-ready') === 'true');
     ready.push(Number(await page.locator('[data-widget=lambert-sphere]').getAttribute('data-first-ready-ms')));
     await page.close();
   }
-  figures.navigation_to_first_widget_ready = summary(ready);
-  say(`navigation → first widget ready: ${fmt(figures.navigation_to_first_widget_ready)} page loads`);
+  if (want('navigation')) {
+    figures.navigation_to_first_widget_ready = summary(ready);
+    say(`navigation → first widget ready: ${fmt(figures.navigation_to_first_widget_ready)} page loads`);
+  }
 
   // 2. The lambert sphere while a slider moves: each step waits for its frame at the chosen
   //    quality (with more than one sample the widget shows a 1-sample preview first).
   const page = await openPage('#/1');
   figures.workers = await page.evaluate(() => window.illum.engine.size);
   figures.lambert_sphere_512 = {};
-  for (const samples of [1, 2, 4]) {
+  for (const samples of want('lambert') ? [1, 2, 4] : []) {
     const state = encodeURIComponent(JSON.stringify({ samples }));
     await page.goto(`${base}#/10?lambert-sphere=${state}`);
     await page.waitForFunction(() => document.querySelector('[data-widget=lambert-sphere]')?.getAttribute('data-ready') === 'true');
@@ -98,6 +110,7 @@ try {
   //    waits for the GPU to finish).
   await page.goto(`${base}#/1`);
   await page.waitForFunction(() => window.illum?.engine);
+  if (want('teapot')) {
   const teapot = await page.evaluate(async ({ frames, base }) => {
     const engine = window.illum.engine;
     const params = (a) => ({
@@ -181,7 +194,10 @@ try {
       : `three.js MeshPhongMaterial, same mesh, on ${teapot.peer.renderer}: frame ${fmt(peer)} frames → ours/peer = ${figures.teapot_phong_512.ratio_to_swiftshader}`,
   );
 
+  }
+
   // 4. The shading-compare request (reference + flat, Gouraud, Phong with difference images).
+  if (want('compare')) {
   const compare = await page.evaluate(async ({ frames }) => {
     const out = [];
     for (let i = 0; i < frames + 5; i++) {
@@ -196,6 +212,104 @@ try {
   }, { frames: Math.max(20, FRAMES / 4) });
   figures.shading_compare_teapot_256 = summary(compare);
   say(`shading-compare teapot 256×256 (exact + 3 methods, 6 images): ${fmt(figures.shading_compare_teapot_256)} requests`);
+  }
+
+  // 5. Ray casting: the Stanford bunny under the exact 512×512 primary rays of raydef.json, by
+  //    the raycast scene (BVH) with one worker and with the pool's bands on every worker
+  //    (frame = request → pixels back), then three-mesh-bvh's raycastFirst on the same mesh
+  //    (float32 positions) and the same rays (the definition's float64 formula), both faces.
+  if (want('raycast')) {
+  const raydef = data('raydef.json');
+  const bunny = data('bunny.json');
+  const cast = await page.evaluate(async ({ frames, base, raydef, bunny }) => {
+    const engine = window.illum.engine;
+    const [w, h] = [raydef.width, raydef.height];
+    async function ours(bands) {
+      const frame = [], core = [];
+      let last = null;
+      for (let i = 0; i < frames + 3; i++) {
+        const t0 = performance.now();
+        last = await engine.render('bench-raycast', 'raycast', {}, w, h, { bands });
+        if (i >= 3) (frame.push(performance.now() - t0), core.push(last.coreMs));
+      }
+      return { frame, core, hits: last.stats.work.hits, tests: last.stats.work.tests, structure: last.stats.structure, bands: last.bands };
+    }
+    const one = await ours(1);
+    const all = await ours('auto');
+    const peer = { frame: [], hits: 0, build_ms: null, error: null };
+    try {
+      const THREE = await import(`${base}three/three.module.js`);
+      const { MeshBVH } = await import(`${base}three-mesh-bvh/index.module.js`);
+      const geometry = new THREE.BufferGeometry();
+      geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(bunny.positions), 3));
+      geometry.setIndex(bunny.indices);
+      const t0 = performance.now();
+      const bvh = new MeshBVH(geometry);
+      peer.build_ms = performance.now() - t0;
+      // The directions by the definition's float64 formula, computed once (not timed).
+      const c = raydef.camera;
+      const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+      const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+      const norm = (a) => { const l = Math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); return [a[0] / l, a[1] / l, a[2] / l]; };
+      const f = norm(sub(c.target, c.position)), r = norm(cross(f, c.up)), u = cross(r, f);
+      const t = Math.tan((c.vfov_deg * Math.PI) / 180 / 2);
+      const dirs = new Float64Array(w * h * 3);
+      for (let row = 0; row < h; row++) {
+        for (let col = 0; col < w; col++) {
+          const sx = (2 * (col + 0.5) / w - 1) * t * (w / h), sy = (1 - 2 * (row + 0.5) / h) * t;
+          const d = norm([0, 1, 2].map((i) => f[i] + sx * r[i] + sy * u[i]));
+          dirs.set(d, 3 * (row * w + col));
+        }
+      }
+      const ray = new THREE.Ray(new THREE.Vector3(...c.position), new THREE.Vector3());
+      for (let i = 0; i < Math.max(3, frames / 4) + 1; i++) {
+        let hits = 0;
+        const t1 = performance.now();
+        for (let k = 0; k < w * h; k++) {
+          ray.origin.set(c.position[0], c.position[1], c.position[2]);
+          ray.direction.set(dirs[3 * k], dirs[3 * k + 1], dirs[3 * k + 2]);
+          if (bvh.raycastFirst(ray, THREE.DoubleSide)) hits++;
+        }
+        if (i >= 1) peer.frame.push(performance.now() - t1);
+        peer.hits = hits;
+      }
+    } catch (e) {
+      peer.error = String(e);
+    }
+    return { one, all, peer, workers: engine.size };
+  }, { frames: Math.max(10, Math.round(FRAMES / 4)), base, raydef, bunny });
+  const rays = raydef.width * raydef.height;
+  const rate = (o) => (o ? Math.round(rays / (o.median_ms / 1000)) : null);
+  const [one, all, peerCast] = [summary(cast.one.frame), summary(cast.all.frame), summary(cast.peer.frame)];
+  figures.raycast = {
+    rays,
+    hits: cast.one.hits,
+    one_worker_rays_per_second: rate(one),
+    all_workers_rays_per_second: rate(all),
+    workers: cast.workers,
+    three_mesh_bvh_rays_per_second: rate(peerCast),
+    structure: cast.one.structure,
+    tests_per_ray: Math.round((cast.one.tests / rays) * 1000) / 1000,
+    one_worker_frame: one,
+    one_worker_core_rays_per_second: rate(summary(cast.one.core)),
+    all_workers_frame: all,
+    all_workers_bands: cast.all.bands,
+    three_mesh_bvh_frame: peerCast,
+    three_mesh_bvh_hits: cast.peer.hits,
+    three_mesh_bvh_build_ms: cast.peer.build_ms,
+    ratio_one_worker: rate(one) && rate(peerCast) ? Math.round((rate(one) / rate(peerCast)) * 100) / 100 : null,
+    ratio_all_workers: rate(all) && rate(peerCast) ? Math.round((rate(all) / rate(peerCast)) * 100) / 100 : null,
+  };
+  const m = (v) => (v ? (v / 1e6).toFixed(2) : '—');
+  say(`ray casting the bunny, ${rays} rays of raydef.json (${cast.one.hits} hits, ${cast.one.structure}): one worker ${m(rate(one))} Mrays/s (${fmt(one)} frames), ` +
+    `${cast.workers} workers in ${cast.all.bands} bands ${m(rate(all))} Mrays/s (${fmt(all)} frames)`);
+  say(
+    cast.peer.error
+      ? `three-mesh-bvh: could not run (${cast.peer.error})`
+      : `three-mesh-bvh raycastFirst, same mesh and rays (${cast.peer.hits} hits): ${m(rate(peerCast))} Mrays/s (${fmt(peerCast)} frames) → ours/peer = ` +
+          `${figures.raycast.ratio_one_worker}× with one worker, ${figures.raycast.ratio_all_workers}× with ${cast.workers}`,
+  );
+  }
 } finally {
   await browser.close();
   server.kill();

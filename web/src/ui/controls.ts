@@ -20,6 +20,8 @@ export interface SliderSpec {
   value: number;
   /** Decimals of the value shown beside the slider (default 2). */
   digits?: number;
+  /** How the value is shown, when not as a decimal (a slider over log₁₀ n showing n). */
+  format?: (v: number) => string;
 }
 
 export function slider(spec: SliderSpec, onInput: (v: number) => void): { el: HTMLElement; set(v: number): void } {
@@ -37,7 +39,7 @@ export function slider(spec: SliderSpec, onInput: (v: number) => void): { el: HT
   input.dataset.param = spec.key;
   input.setAttribute('aria-label', spec.key);
   const out = document.createElement('output');
-  const show = (v: number) => (out.textContent = v.toFixed(spec.digits ?? 2));
+  const show = (v: number) => (out.textContent = spec.format ? spec.format(v) : v.toFixed(spec.digits ?? 2));
   show(spec.value);
   input.addEventListener('input', () => {
     const v = Number(input.value);

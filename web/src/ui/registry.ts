@@ -27,4 +27,7 @@ export const registry: Record<string, () => Promise<{ mount: MountFn }>> = {
   'phong-normals': () => import('../widgets/phong-normals'),
   'gouraud-stepper': () => import('../widgets/gouraud-stepper'),
   'mach-bands': () => import('../widgets/mach-bands'),
+  'accel-compare': () => import('../widgets/accel-compare'),
+  'grid-traversal': () => import('../widgets/grid-traversal'),
+  'octree-view': () => import('../widgets/octree-view'),
 };

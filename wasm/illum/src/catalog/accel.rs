@@ -150,13 +150,13 @@ fn raycast(session: &mut Session, p: Raycast, screen: &Screen) -> Result<Rendere
         &format!("raycast:bunny:{}", structure.name()),
         || Accelerated::build(vec![Shape::Mesh((*mesh).clone())], structure),
     )?;
-    let def = RayDef::get();
+    let camera = RayDef::get().screen(screen.width, screen.height);
     let mut img = RgbaImage::new(screen.width, rows.len());
     let mut counts = Counts::default();
     let mut hits = 0;
     for (y, row) in rows.range().enumerate() {
         for col in 0..screen.width {
-            let ray = def.ray(col, row, screen.width, screen.height);
+            let ray = camera.ray(col, row);
             let rgb = match scene
                 .value
                 .closest_hit(&ray, 0.0, f64::INFINITY, &mut counts)

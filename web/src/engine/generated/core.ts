@@ -456,7 +456,11 @@ export type CompareFigures = { objects: number, triangles: number, rays: number,
 /**
  * The tests per ray that the heat images show at full brightness.
  */
-heat_max: number, ladder: Array<number>, };
+heat_max: number, ladder: Array<number>, 
+/**
+ * What the plan would build for this many objects.
+ */
+plan: Choice, };
 
 export type GridCase = "custom" | "zero-component" | "on-boundary" | "outside" | "corner" | "corner-sectors";
 
@@ -545,6 +549,11 @@ enter: number | null, leave: number | null, steps: Array<GridStep>,
  * Cells whose trial exit point fell into a corner sector (5–8).
  */
 extra_calculations: number, 
+/**
+ * The sector numbers by position: `sectors[1 + side_b][1 + side_a]`, side −1 below the
+ * face's extent, 0 within, +1 above.
+ */
+sectors: [[number, number, number], [number, number, number], [number, number, number]], 
 /**
  * The trial plane found the smallest `s_k`'s faces in every cell.
  */

@@ -9,7 +9,7 @@
 //! rays it cast (`agree`).
 
 use super::objects::Objects;
-use super::{Aggregate, Bvh, Grid, Octree};
+use super::{choose, Aggregate, Bvh, Choice, Grid, Octree};
 use crate::image::RgbaImage;
 use crate::measure::Clock;
 use crate::ray::counts::Counts;
@@ -20,8 +20,9 @@ use serde::{Deserialize, Serialize};
 
 /// The object counts of the log-log plot.
 pub const LADDER: [u32; 9] = [10, 30, 100, 300, 1000, 3000, 10_000, 30_000, 100_000];
-/// Ray-primitive tests a brute-force method may spend on one frame before it samples rays.
-pub const BUDGET: f64 = 4e6;
+/// Triangle tests (or their cost: a bounding-sphere test counts two) a brute-force method may
+/// spend on one frame before it samples rays, so that a frame stays interactive.
+pub const BUDGET: f64 = 1.5e6;
 /// The camera: on the z axis looking at the cube's centre.
 const EYE: DVec3 = DVec3::new(0.0, 0.0, 3.4);
 const FOV_DEG: f64 = 44.0;
@@ -74,6 +75,8 @@ pub struct CompareFigures {
     /// The tests per ray that the heat images show at full brightness.
     pub heat_max: f64,
     pub ladder: Vec<u32>,
+    /// What the plan would build for this many objects.
+    pub plan: Choice,
 }
 
 /// The scene with its three structures (built once and kept by the caller) and their build
@@ -103,7 +106,7 @@ impl Scene<'_> {
         let n = self.objects.items.len() as f64;
         match m {
             Method::BruteForce => 8.0 * n,
-            Method::BoundingVolumes => n,
+            Method::BoundingVolumes => 2.0 * n,
             _ => 1.0,
         }
     }
@@ -197,6 +200,7 @@ pub fn compare(
         });
         heats[i] = cells;
     }
+    // Brute force tests every face: the hottest pixel of any method.
     let heat_max = scene.cost(Method::BruteForce).max(1.0);
     let mut images = vec![RgbaImage::new(width, height)];
     for (k, h) in reference.iter().enumerate() {
@@ -236,6 +240,7 @@ pub fn compare(
         methods: results.into_iter().flatten().collect(),
         heat_max,
         ladder: LADDER.to_vec(),
+        plan: choose(scene.objects.items.len()),
     };
     (images, figures)
 }

@@ -158,6 +158,9 @@ pub struct GridTraversal {
     pub steps: Vec<GridStep>,
     /// Cells whose trial exit point fell into a corner sector (5–8).
     pub extra_calculations: u32,
+    /// The sector numbers by position: `sectors[1 + side_b][1 + side_a]`, side −1 below the
+    /// face's extent, 0 within, +1 above.
+    pub sectors: [[u32; 3]; 3],
     /// The trial plane found the smallest `s_k`'s faces in every cell.
     pub agree: bool,
 }
@@ -176,6 +179,10 @@ pub fn case_ray(case: GridCase, dims: [u32; 3], own: ([f64; 3], [f64; 3])) -> ([
         GridCase::CornerSectors => ([0.2, 0.35, z(0.3)], [1.0, 0.85, dz(0.7)]),
     }
 }
+
+/// The sectors of the trial exit plane by position (see [`GridTraversal::sectors`]):
+/// counter-clockwise from `+a`, the sides first, then the corners.
+pub const SECTORS: [[u32; 3]; 3] = [[7, 4, 8], [3, 0, 1], [6, 2, 5]];
 
 fn face(axis: usize, upper: bool, cell: [i64; 3], p: DVec3, u: DVec3) -> GridFace {
     let sign = if upper { 1.0 } else { -1.0 };
@@ -216,17 +223,7 @@ fn trial(cell: [i64; 3], p: DVec3, u: DVec3, faces: &[GridFace]) -> Option<Trial
         }
     };
     let (sa, sb) = (side(a), side(b));
-    let sector = match (sa, sb) {
-        (0, 0) => 0,
-        (1, 0) => 1,
-        (0, 1) => 2,
-        (-1, 0) => 3,
-        (0, -1) => 4,
-        (1, 1) => 5,
-        (-1, 1) => 6,
-        (-1, -1) => 7,
-        _ => 8,
-    };
+    let sector = SECTORS[(1 + sb) as usize][(1 + sa) as usize];
     let on_edge = |k: usize| {
         let dir_edge = if u[k] > 0.0 {
             cell[k] as f64 + 1.0
@@ -337,6 +334,7 @@ pub fn trace(r: &GridTraversalRequest) -> Result<GridTraversal, Error> {
         leave: slab.map(|s| s.1),
         steps,
         extra_calculations,
+        sectors: SECTORS,
         agree,
     })
 }

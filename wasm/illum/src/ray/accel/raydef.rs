@@ -85,34 +85,61 @@ impl RayDef {
         })
     }
 
-    /// The ray through pixel `(col, row)` of a `width × height` screen (the definition's is
-    /// 512 × 512; other sizes follow the same formula), row 0 at the top.
-    pub fn ray(&self, col: u32, row: u32, width: u32, height: u32) -> Ray64 {
+    /// The camera's frame for a `width × height` screen (the definition's is 512 × 512; other
+    /// sizes follow the same formula): what every ray shares, computed once.
+    pub fn screen(&self, width: u32, height: u32) -> PrimaryRays {
         let f = normalize(sub(self.target, self.position));
         let r = normalize(cross(f, self.up));
-        let u = cross(r, f);
-        let t = (self.vfov_deg.to_radians() / 2.0).tan();
-        let (w, h) = (width as f64, height as f64);
-        let sx = (2.0 * (col as f64 + 0.5) / w - 1.0) * t * (w / h);
-        let sy = (1.0 - 2.0 * (row as f64 + 0.5) / h) * t;
-        let d = normalize([0, 1, 2].map(|i| f[i] + sx * r[i] + sy * u[i]));
-        Ray64 {
-            origin: DVec3::from_array(self.position),
-            direction: DVec3::from_array(d),
+        PrimaryRays {
+            position: self.position,
+            f,
+            r,
+            u: cross(r, f),
+            t: (self.vfov_deg.to_radians() / 2.0).tan(),
+            w: width as f64,
+            h: height as f64,
         }
     }
 
     /// Every ray of rows `rows` of a `width × height` screen, in the definition's order
     /// (`k = row·width + col`).
     pub fn rays(&self, width: u32, height: u32, rows: std::ops::Range<u32>) -> Vec<Ray64> {
+        let s = self.screen(width, height);
         rows.flat_map(|row| (0..width).map(move |col| (col, row)))
-            .map(|(col, row)| self.ray(col, row, width, height))
+            .map(|(col, row)| s.ray(col, row))
             .collect()
     }
 
     /// The definition's own 262,144 rays.
     pub fn all_rays(&self) -> Vec<Ray64> {
         self.rays(self.width, self.height, 0..self.height)
+    }
+}
+
+/// The definition's camera frame on one screen: `f` forward, `r` right, `u` up, `t =
+/// tan(vfov/2)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PrimaryRays {
+    position: [f64; 3],
+    f: [f64; 3],
+    r: [f64; 3],
+    u: [f64; 3],
+    t: f64,
+    w: f64,
+    h: f64,
+}
+
+impl PrimaryRays {
+    /// The ray through pixel `(col, row)`, row 0 at the top.
+    pub fn ray(&self, col: u32, row: u32) -> Ray64 {
+        let (w, h, t) = (self.w, self.h, self.t);
+        let sx = (2.0 * (col as f64 + 0.5) / w - 1.0) * t * (w / h);
+        let sy = (1.0 - 2.0 * (row as f64 + 0.5) / h) * t;
+        let d = normalize([0, 1, 2].map(|i| self.f[i] + sx * self.r[i] + sy * self.u[i]));
+        Ray64 {
+            origin: DVec3::from_array(self.position),
+            direction: DVec3::from_array(d),
+        }
     }
 }
 
