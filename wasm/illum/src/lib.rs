@@ -12,5 +12,6 @@ pub mod raster;
 pub mod sample;
 pub mod scene;
 pub mod shading;
+pub mod texture;
 
 pub use error::Error;
