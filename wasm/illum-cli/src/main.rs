@@ -4,6 +4,7 @@
 mod gouraud;
 mod render;
 mod report;
+mod texfilter;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -27,6 +28,9 @@ enum Command {
     Report(report::Args),
     /// Gouraud-shade one screen triangle as the slides do (direct or incremental), in f64.
     Gouraud(gouraud::Args),
+    /// Filter a minified texture (nearest, bilinear, mip-map, summed-area table or the exact
+    /// reference) and report its RMSE against the exact area average and its time.
+    Texfilter(texfilter::Args),
 }
 
 /// What a subcommand hands back: its JSON object, and the human-readable text for the terminal.
@@ -70,11 +74,13 @@ fn main() -> ExitCode {
         Command::Render(a) => a.json,
         Command::Report(a) => a.json,
         Command::Gouraud(a) => a.json,
+        Command::Texfilter(a) => a.json,
     };
     let outcome = std::panic::catch_unwind(|| match &cli.command {
         Command::Render(a) => render::run(a),
         Command::Report(a) => report::run(a),
         Command::Gouraud(a) => gouraud::run(a),
+        Command::Texfilter(a) => texfilter::run(a),
     });
     match outcome {
         Ok(Ok(out)) => {

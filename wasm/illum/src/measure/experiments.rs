@@ -9,6 +9,7 @@ pub fn all() -> Vec<Experiment> {
     vec![lambert_supersampling(&Params::default())]
         .into_iter()
         .chain(shading_compare::all())
+        .chain(crate::texture::experiments())
         .collect()
 }
 
@@ -18,6 +19,9 @@ pub fn all() -> Vec<Experiment> {
 pub fn by_name(name: &str, params_json: &str) -> Result<Experiment, Error> {
     match name {
         LAMBERT_SUPERSAMPLING => Ok(lambert_supersampling(&Params::from_json(params_json)?)),
+        _ if crate::texture::experiment_names().contains(&name) => {
+            crate::texture::experiment_by_name(name, params_json)
+        }
         _ => match shading_compare::parse_name(name) {
             Some((method, mesh)) => shading_compare::with_params(method, mesh, params_json),
             None => all()

@@ -4,10 +4,53 @@
 //! The mapping chain of "Texture Mapping: Principle" is texture space `(s, t)` → surface
 //! parameters `(u, v)` (the texture-surface transformation `M_T`) → pixel `(x, y)` (viewing and
 //! projection, `M_VP`). Conventions of the whole module are in [`texels`].
+//!
+//! What a renderer calls, per sample: [`Prepared::sample`] (a texture at a pixel's
+//! [`Footprint`]), and the functions of the modules below for mappings, bumps, environments
+//! and combinations.
 
 pub mod decode;
+pub mod filter;
+pub mod footprint;
+pub mod mipmap;
 pub mod procedural;
+pub mod reference;
+pub mod sampling;
+pub mod sat;
 pub mod texels;
+pub mod trace;
+pub mod work;
 
 pub use decode::{decode, decode_luminance, decode_with_limits, DecodeLimits, Decoded};
+pub use filter::{FilterStats, Method, Prepared};
+pub use footprint::Footprint;
+pub use mipmap::MipMap;
+pub use sampling::{bilinear, nearest};
+pub use sat::SummedAreaTable;
 pub use texels::{Texel, Texture, Wrap, MAX_TEXTURE_SIDE};
+pub use work::{Skipped, Skips};
+
+use crate::error::Error;
+use crate::measure::Experiment;
+
+/// Every experiment of the module with its default parameters, for `illum report`.
+pub fn experiments() -> Vec<Experiment> {
+    filter::experiments(&filter::FilterExperimentParams::default()).unwrap_or_default()
+}
+
+/// The names of [`experiments`].
+pub fn experiment_names() -> Vec<&'static str> {
+    filter::MEASURED
+        .iter()
+        .map(|&m| filter::experiment_name(m))
+        .collect()
+}
+
+/// One experiment of [`experiment_names`], built with the widget's JSON parameters.
+pub fn experiment_by_name(name: &str, params_json: &str) -> Result<Experiment, Error> {
+    if let Some(method) = filter::parse_experiment_name(name) {
+        let params = filter::FilterExperimentParams::from_json(params_json)?;
+        return filter::experiment(&params, method, Default::default());
+    }
+    Err(Error::Invalid(format!("unknown experiment '{name}'")))
+}

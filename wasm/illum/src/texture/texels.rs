@@ -32,6 +32,11 @@ pub trait Texel:
     fn widen(self) -> Self::Wide;
     fn narrow(w: Self::Wide) -> Self;
     fn is_finite(self) -> bool;
+    /// The one number a step trace shows for a texel: the value itself, or a colour's
+    /// luminance.
+    fn scalar(self) -> f64;
+    /// [`Texel::scalar`] of a wide value.
+    fn wide_scalar(w: Self::Wide) -> f64;
 }
 
 impl Texel for f32 {
@@ -45,6 +50,12 @@ impl Texel for f32 {
     fn is_finite(self) -> bool {
         f32::is_finite(self)
     }
+    fn scalar(self) -> f64 {
+        self as f64
+    }
+    fn wide_scalar(w: f64) -> f64 {
+        w
+    }
 }
 
 impl Texel for Vec3 {
@@ -57,6 +68,12 @@ impl Texel for Vec3 {
     }
     fn is_finite(self) -> bool {
         Vec3::is_finite(self)
+    }
+    fn scalar(self) -> f64 {
+        luminance(self) as f64
+    }
+    fn wide_scalar(w: DVec3) -> f64 {
+        0.2126 * w.x + 0.7152 * w.y + 0.0722 * w.z
     }
 }
 
