@@ -5,6 +5,7 @@ mod gouraud;
 mod render;
 mod report;
 mod texfilter;
+mod texmap;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -31,6 +32,8 @@ enum Command {
     /// Filter a minified texture (nearest, bilinear, mip-map, summed-area table or the exact
     /// reference) and report its RMSE against the exact area average and its time.
     Texfilter(texfilter::Args),
+    /// Map between a surface point and texture space on the quarter cylinder of the slides.
+    Texmap(texmap::Args),
 }
 
 /// What a subcommand hands back: its JSON object, and the human-readable text for the terminal.
@@ -75,12 +78,14 @@ fn main() -> ExitCode {
         Command::Report(a) => a.json,
         Command::Gouraud(a) => a.json,
         Command::Texfilter(a) => a.json,
+        Command::Texmap(a) => a.json(),
     };
     let outcome = std::panic::catch_unwind(|| match &cli.command {
         Command::Render(a) => render::run(a),
         Command::Report(a) => report::run(a),
         Command::Gouraud(a) => gouraud::run(a),
         Command::Texfilter(a) => texfilter::run(a),
+        Command::Texmap(a) => texmap::run(a),
     });
     match outcome {
         Ok(Ok(out)) => {

@@ -1,42 +1,11 @@
 //! `illum texfilter`: one JSON object with exactly `rmse`, `seconds`, `build_seconds`; the RMSE
 //! against values derived here in closed form; bad input exits 2 with one line.
 
-use std::process::Command;
+mod texture_support;
+use texture_support::{json, refused};
 
 #[path = "../../illum/tests/texture_png_crafted.rs"]
 mod crafted;
-
-fn illum(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_illum"))
-        .args(args)
-        .output()
-        .expect("run illum")
-}
-
-fn json(args: &[&str]) -> serde_json::Value {
-    let out = illum(args);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8(out.stdout).unwrap();
-    assert_eq!(text.trim().lines().count(), 1, "{text}");
-    serde_json::from_str(text.trim()).unwrap()
-}
-
-fn refused(args: &[&str]) -> String {
-    let out = illum(args);
-    assert_eq!(out.status.code(), Some(2), "{args:?}");
-    assert!(out.stdout.is_empty());
-    let err = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
-    assert!(
-        err.starts_with("illum: ") && !err.contains("panicked"),
-        "{err}"
-    );
-    err
-}
 
 /// The RMSE of nearest sampling on the default checkerboard (squares of 4, repeating) at an
 /// integer minification M, derived by hand: the point sample at the centre `(x+½)M` is the

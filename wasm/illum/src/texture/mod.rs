@@ -9,22 +9,29 @@
 //! [`Footprint`]), and the functions of the modules below for mappings, bumps, environments
 //! and combinations.
 
+pub mod cylinder;
 pub mod decode;
 pub mod filter;
 pub mod footprint;
+pub mod mapping;
 pub mod mipmap;
+pub mod perspective;
 pub mod procedural;
 pub mod reference;
 pub mod sampling;
 pub mod sat;
+pub mod scanning;
 pub mod texels;
 pub mod trace;
 pub mod work;
 
+pub use cylinder::QuarterCylinder;
 pub use decode::{decode, decode_luminance, decode_with_limits, DecodeLimits, Decoded};
 pub use filter::{FilterStats, Method, Prepared};
 pub use footprint::Footprint;
+pub use mapping::TextureSurface;
 pub use mipmap::MipMap;
+pub use perspective::{PerspectiveSpan, SpanEnd};
 pub use sampling::{bilinear, nearest};
 pub use sat::SummedAreaTable;
 pub use texels::{Texel, Texture, Wrap, MAX_TEXTURE_SIDE};
