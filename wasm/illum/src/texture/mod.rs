@@ -11,12 +11,14 @@
 
 pub mod cylinder;
 pub mod decode;
+pub mod environment;
 pub mod filter;
 pub mod footprint;
 pub mod mapping;
 pub mod mipmap;
 pub mod noise;
 pub mod perspective;
+pub mod prefilter;
 pub mod procedural;
 pub mod reference;
 pub mod sampling;
@@ -29,6 +31,7 @@ pub mod work;
 
 pub use cylinder::QuarterCylinder;
 pub use decode::{decode, decode_luminance, decode_with_limits, DecodeLimits, Decoded};
+pub use environment::{reflect, CubeMap, DirectionMap, Environment};
 pub use filter::{FilterStats, Method, Prepared};
 pub use footprint::Footprint;
 pub use mapping::TextureSurface;
@@ -45,15 +48,20 @@ use crate::measure::Experiment;
 
 /// Every experiment of the module with its default parameters, for `illum report`.
 pub fn experiments() -> Vec<Experiment> {
-    filter::experiments(&filter::FilterExperimentParams::default()).unwrap_or_default()
+    let mut all =
+        filter::experiments(&filter::FilterExperimentParams::default()).unwrap_or_default();
+    all.extend(prefilter::experiments());
+    all
 }
 
 /// The names of [`experiments`].
 pub fn experiment_names() -> Vec<&'static str> {
-    filter::MEASURED
+    let mut names: Vec<&'static str> = filter::MEASURED
         .iter()
         .map(|&m| filter::experiment_name(m))
-        .collect()
+        .collect();
+    names.extend(["envmap-prefilter-cosine", "envmap-prefilter-box"]);
+    names
 }
 
 /// One experiment of [`experiment_names`], built with the widget's JSON parameters.
@@ -61,6 +69,19 @@ pub fn experiment_by_name(name: &str, params_json: &str) -> Result<Experiment, E
     if let Some(method) = filter::parse_experiment_name(name) {
         let params = filter::FilterExperimentParams::from_json(params_json)?;
         return filter::experiment(&params, method, Default::default());
+    }
+    let no_params = || -> Result<(), Error> {
+        match serde_json::from_str::<serde_json::Value>(params_json) {
+            Ok(serde_json::Value::Object(m)) if m.is_empty() => Ok(()),
+            _ => Err(Error::Invalid(format!(
+                "{name} parameters: the experiment takes none (expected {{}})"
+            ))),
+        }
+    };
+    match name {
+        "envmap-prefilter-cosine" => return no_params().map(|_| prefilter::cosine_experiment()),
+        "envmap-prefilter-box" => return no_params().map(|_| prefilter::box_experiment()),
+        _ => {}
     }
     Err(Error::Invalid(format!("unknown experiment '{name}'")))
 }
