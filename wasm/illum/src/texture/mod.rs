@@ -9,8 +9,10 @@
 //! [`Footprint`]), and the functions of the modules below for mappings, bumps, environments
 //! and combinations.
 
+pub mod bump;
 pub mod cylinder;
 pub mod decode;
+pub mod displacement;
 pub mod environment;
 pub mod filter;
 pub mod footprint;
@@ -29,6 +31,7 @@ pub mod texels;
 pub mod trace;
 pub mod work;
 
+pub use bump::{bump_normal, BumpMap};
 pub use cylinder::QuarterCylinder;
 pub use decode::{decode, decode_luminance, decode_with_limits, DecodeLimits, Decoded};
 pub use environment::{reflect, CubeMap, DirectionMap, Environment};
@@ -51,6 +54,7 @@ pub fn experiments() -> Vec<Experiment> {
     let mut all =
         filter::experiments(&filter::FilterExperimentParams::default()).unwrap_or_default();
     all.extend(prefilter::experiments());
+    all.push(displacement::experiment());
     all
 }
 
@@ -60,7 +64,11 @@ pub fn experiment_names() -> Vec<&'static str> {
         .iter()
         .map(|&m| filter::experiment_name(m))
         .collect();
-    names.extend(["envmap-prefilter-cosine", "envmap-prefilter-box"]);
+    names.extend([
+        "envmap-prefilter-cosine",
+        "envmap-prefilter-box",
+        "displacement-tessellation",
+    ]);
     names
 }
 
@@ -81,6 +89,7 @@ pub fn experiment_by_name(name: &str, params_json: &str) -> Result<Experiment, E
     match name {
         "envmap-prefilter-cosine" => return no_params().map(|_| prefilter::cosine_experiment()),
         "envmap-prefilter-box" => return no_params().map(|_| prefilter::box_experiment()),
+        "displacement-tessellation" => return no_params().map(|_| displacement::experiment()),
         _ => {}
     }
     Err(Error::Invalid(format!("unknown experiment '{name}'")))
