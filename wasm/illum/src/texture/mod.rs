@@ -18,6 +18,7 @@ pub mod filter;
 pub mod footprint;
 pub mod mapping;
 pub mod mipmap;
+pub mod multitexture;
 pub mod noise;
 pub mod perspective;
 pub mod prefilter;
