@@ -281,3 +281,44 @@ fn the_reference_quadrature_has_converged_on_the_sky() {
         assert!((a - b).length() < 1e-8, "{r}: {a} vs {b}");
     }
 }
+
+#[test]
+fn latlong_lookup_is_continuous_across_its_seam() {
+    // φ = 0 and φ = 2π meet at the left and right edges of the map: directions just above and
+    // below the +x axis read (nearly) the same colour, as they do from the function itself.
+    let sky = Environment::Sky(Sky::default());
+    let map = DirectionMap::from_fn(Parametrization::LatLong, 256, 128, |d| {
+        sky.radiance(d).as_vec3()
+    })
+    .unwrap();
+    for z in [-0.5, 0.0, 0.3, 0.9] {
+        let r = (1.0f64 - z * z).sqrt();
+        let e: f64 = 1e-6;
+        let a = map.lookup(DVec3::new(r * e.cos(), r * e.sin(), z));
+        let b = map.lookup(DVec3::new(r * e.cos(), -r * e.sin(), z));
+        assert!((a - b).length() < 1e-4, "z = {z}: {a} vs {b}");
+    }
+}
+
+#[test]
+fn a_user_hdr_image_as_a_latitude_longitude_map() {
+    use image::codecs::hdr::HdrEncoder;
+    // 8 × 4 texels, each its own colour; radiances above 1 kept.
+    let pixels: Vec<image::Rgb<f32>> = (0..32)
+        .map(|k| image::Rgb([(k % 8) as f32 * 0.5, (k / 8) as f32, 4.0]))
+        .collect();
+    let mut bytes = Vec::new();
+    HdrEncoder::new(&mut bytes).encode(&pixels, 8, 4).unwrap();
+    let decoded = illum::texture::decode(&bytes).unwrap();
+    let map = DirectionMap::new(Parametrization::LatLong, decoded.rgb).unwrap();
+    // The direction at texel (i, j)'s centre reads that texel (RGBE rounding aside).
+    for (i, j) in [(0usize, 0usize), (3, 1), (7, 3), (5, 2)] {
+        let d = latlong_direction(DVec2::new((i as f64 + 0.5) / 8.0, (j as f64 + 0.5) / 4.0));
+        let want = Vec3::new(i as f32 * 0.5, j as f32, 4.0);
+        assert!(
+            (map.lookup(d) - want).length() < 0.05,
+            "({i}, {j}): {}",
+            map.lookup(d)
+        );
+    }
+}

@@ -234,7 +234,7 @@ pub fn face_viewer(n_prime: Vec3, v: Vec3, epsilon: f32) -> Vec3 {
 /// the geometry puts it. `width ≤ 0` is a hard step.
 pub fn back_side_factor(n: Vec3, l: Vec3, width: f32) -> f32 {
     let c = n.normalize_or_zero().dot(l.normalize_or_zero());
-    if c <= 0.0 {
+    if c.is_nan() || c <= 0.0 {
         return 0.0;
     }
     if width.is_nan() || width <= 0.0 || c >= width {
@@ -249,8 +249,12 @@ pub fn back_side_factor(n: Vec3, l: Vec3, width: f32) -> f32 {
 /// of the base surface, `uv' = uv + h·(V_u, V_v)/V_n`. `view` is the direction towards the
 /// viewer in the surface's coordinates: `(V·P_u/|P_u|², V·P_v/|P_v|², V·n)` (parameter units
 /// per unit of height). Exact for a locally constant height; `V_n` is clamped to at least 0.1
-/// so grazing rays do not throw the lookup across the texture.
+/// so grazing rays do not throw the lookup across the texture. A non-finite `view` or `uv`
+/// gives `uv` back.
 pub fn parallax_uv(bump: &BumpMap, uv: Vec2, view: Vec3) -> Vec2 {
+    if !view.is_finite() || !uv.is_finite() {
+        return uv;
+    }
     let h = bump.height(uv);
     let vn = view.z.max(0.1);
     uv + h * Vec2::new(view.x, view.y) / vn

@@ -73,8 +73,11 @@ impl QuarterCylinder {
 
     /// The surface point at parameters `(u, v)`: `(r cos u, r sin u, v)`, with the cosine taken
     /// as the sine of the complement `π/2 − u` above `π/4` so that `u = π/2` gives `x = 0`
-    /// exactly.
+    /// exactly. Parameters outside the domain give points of the full cylinder; non-finite ones
+    /// read as 0.
     pub fn point(&self, u: f64, v: f64) -> DVec3 {
+        // Non-finite parameters read as 0, so the point is always defined.
+        let (u, v) = (finite_or_zero(u), finite_or_zero(v));
         let (x, y) = if u > FRAC_PI_2 / 2.0 {
             let c = FRAC_PI_2 - u;
             (c.sin(), c.cos())
@@ -212,6 +215,14 @@ impl QuarterCylinder {
                 && p.z <= self.height * (1.0 + ON_SURFACE_TOLERANCE);
             inside.then(|| (lambda, self.params_unchecked(p)))
         })
+    }
+}
+
+fn finite_or_zero(v: f64) -> f64 {
+    if v.is_finite() {
+        v
+    } else {
+        0.0
     }
 }
 

@@ -32,8 +32,8 @@ pub struct DisplaceStats {
 /// position's faces, so the seam does not show in shading. The result has no smooth
 /// [`Surface`] (its exact normals are unknown): [`Surface::Polyhedron`].
 ///
-/// Errors: a mesh whose normals or uvs do not match its positions; a non-finite height or
-/// normal at some vertex (naming it).
+/// Errors: a mesh whose normals or uvs do not match its positions, or whose triangles refer
+/// to missing vertices; a non-finite height or normal at some vertex (naming it).
 pub fn displace(
     mesh: &Mesh,
     height: impl Fn(Vec2) -> f32,
@@ -45,6 +45,15 @@ pub fn displace(
             "mesh: {n} positions but {} normals and {} uvs",
             mesh.normals.len(),
             mesh.uvs.len()
+        )));
+    }
+    if let Some(t) = mesh
+        .triangles
+        .iter()
+        .find(|t| t.iter().any(|&i| i as usize >= n))
+    {
+        return Err(Error::Invalid(format!(
+            "mesh: triangle {t:?} refers to a vertex beyond {n}"
         )));
     }
     let mut group_of = Vec::with_capacity(n);
@@ -141,7 +150,8 @@ pub fn grid(n: u32, size: f32) -> Result<Mesh, Error> {
 /// `φ_j = 2πj/samples` in the xy-plane, the largest distance from the z axis at which the
 /// projected mesh still covers the ray at angle `φ_j` — the farthest crossing of that ray with
 /// a projected triangle edge. Each edge is tested only against the rays within the angle it
-/// subtends. A direction no edge crosses gets 0.
+/// subtends. A direction no edge crosses gets 0; triangles referring to missing vertices and
+/// non-finite positions are skipped.
 pub fn silhouette_radii(mesh: &Mesh, samples: usize) -> Vec<f64> {
     let mut radii = vec![0.0f64; samples];
     if samples == 0 {
@@ -152,9 +162,16 @@ pub fn silhouette_radii(mesh: &Mesh, samples: usize) -> Vec<f64> {
         let p = mesh.positions[i as usize];
         DVec2::new(p.x as f64, p.y as f64)
     };
+    let n = mesh.positions.len();
     for t in &mesh.triangles {
+        if t.iter().any(|&i| i as usize >= n) {
+            continue;
+        }
         for k in 0..3 {
             let (a, b) = (project(t[k]), project(t[(k + 1) % 3]));
+            if !(a.is_finite() && b.is_finite()) {
+                continue;
+            }
             let e = b - a;
             let cross = a.perp_dot(e);
             // An edge on a line through the axis subtends no angle (and reaches no farther

@@ -275,6 +275,19 @@ pub fn latlong_direction(st: DVec2) -> DVec3 {
 }
 
 impl DirectionMap {
+    /// A map over a user image (e.g. a decoded Radiance HDR panorama). A latitude-longitude
+    /// map needs at least 2 × 1 texels, a sphere map is best square (the ball's disc); any
+    /// valid texture is accepted.
+    pub fn new(kind: Parametrization, texture: Texture<Vec3>) -> Result<DirectionMap, Error> {
+        if kind == Parametrization::LatLong && texture.width() < 2 {
+            return Err(Error::param(
+                "texture",
+                "a latitude-longitude map needs at least 2 texels around",
+            ));
+        }
+        Ok(DirectionMap { kind, texture })
+    }
+
     /// A map of `width × height` texels sampling `radiance` at each texel centre's direction
     /// (sphere map texels outside the ball's disc show the rim direction).
     pub fn from_fn(

@@ -75,6 +75,27 @@ impl Footprint {
     }
 }
 
+/// Largest box side (texels) a filter averages over; a larger side is shrunk about its centre.
+/// A billion texels is a million periods of a 1k texture — the average has long converged —
+/// and keeps the summed-area table's corner sums far from overflow.
+pub const MAX_EXTENT: f64 = 1e9;
+
+/// An axis-aligned box made safe for the box filters: non-finite coordinates read as 0, the
+/// corners ordered, each side at most [`MAX_EXTENT`].
+pub(crate) fn limit_box(lo: DVec2, hi: DVec2) -> (DVec2, DVec2) {
+    let finite = |v: DVec2| DVec2::new(finite_or_zero(v.x), finite_or_zero(v.y));
+    let (a, b) = (finite(lo), finite(hi));
+    let (mut lo, mut hi) = (a.min(b), a.max(b));
+    for k in 0..2 {
+        if hi[k] - lo[k] > MAX_EXTENT {
+            let c = 0.5 * lo[k] + 0.5 * hi[k];
+            lo[k] = c - 0.5 * MAX_EXTENT;
+            hi[k] = c + 0.5 * MAX_EXTENT;
+        }
+    }
+    (lo, hi)
+}
+
 fn finite_or_zero(v: f64) -> f64 {
     if v.is_finite() {
         v

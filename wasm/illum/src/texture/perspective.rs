@@ -57,15 +57,18 @@ impl PerspectiveSpan {
         })
     }
 
+    /// `α = (x − x₀)/(x₁ − x₀)`; 0 for a one-point span or a non-finite `x`.
     fn alpha(&self, x: f64) -> f64 {
-        if self.dx == 0.0 {
+        if self.dx == 0.0 || !x.is_finite() {
             0.0
         } else {
             (x - self.x0) / self.dx
         }
     }
 
-    /// `(s, t)` at screen `x`, perspective-correct.
+    /// `(s, t)` at screen `x`, perspective-correct (a non-finite `x` reads the span's start).
+    /// Beyond the ends it extrapolates; `x` far enough beyond an end that `1/w` would reach 0
+    /// is the caller's clipping error, but the value stays finite up to that point.
     pub fn at(&self, x: f64) -> DVec2 {
         let a = self.alpha(x);
         let q = self.q0 + a * (self.q1 - self.q0);

@@ -82,7 +82,8 @@ pub(crate) fn axis_weights(x0: f64, x1: f64, n: u32, wrap: Wrap) -> (Weights, bo
 
 /// The exact average of `tex` over the axis-aligned box `[lo, hi]` (texel units), in the wide
 /// type. Degenerate boxes (zero width or height) average the line or point at their limit (see
-/// [`axis_weights`]); reversed corners are swapped.
+/// [`axis_weights`]); reversed corners are swapped, non-finite ones read as 0, and sides
+/// longer than [`super::footprint::MAX_EXTENT`] are shrunk about their centre.
 pub fn box_average<T: Texel>(tex: &Texture<T>, wrap: Wrap, lo: DVec2, hi: DVec2) -> T::Wide {
     box_average_rec(
         tex,
@@ -102,7 +103,7 @@ pub(crate) fn box_average_rec<T: Texel>(
     stats: &mut FilterStats,
     rec: &mut impl Recorder<FilterStep>,
 ) -> T::Wide {
-    let (lo, hi) = (lo.min(hi), lo.max(hi));
+    let (lo, hi) = super::footprint::limit_box(lo, hi);
     let (wx, folded_x) = axis_weights(lo.x, hi.x, tex.width(), wrap);
     let (wy, folded_y) = axis_weights(lo.y, hi.y, tex.height(), wrap);
     if folded_x || folded_y {
@@ -133,11 +134,16 @@ pub(crate) fn box_average_rec<T: Texel>(
     value
 }
 
+/// Largest number of texel cells a parallelogram's bounding box may have for the exact
+/// clipping (4M cells, a fraction of a second).
+pub const MAX_CLIPPED_CELLS: f64 = (1u64 << 22) as f64;
+
 /// The exact average over any footprint: [`box_average`] for an axis-aligned one, else the
 /// parallelogram clipped against each texel cell of its bounding box (cells wholly inside get
 /// weight 1 without clipping, cells wholly outside are skipped). A parallelogram of (nearly)
-/// zero area — its area below 10⁻¹² of `|dx|² + |dy|²` — has no interior to average; it falls
-/// back to the average over its bounding box.
+/// zero area — its area below 10⁻¹² of `|dx|² + |dy|²` — has no interior to average, and one
+/// whose bounding box has more than [`MAX_CLIPPED_CELLS`] cells would take too long to clip;
+/// both fall back to the average over the bounding box (the second counted as skipped).
 pub fn average<T: Texel>(tex: &Texture<T>, wrap: Wrap, fp: &Footprint) -> T::Wide {
     average_rec(
         tex,
@@ -157,7 +163,17 @@ pub(crate) fn average_rec<T: Texel>(
 ) -> T::Wide {
     let (lo, hi) = fp.bounding_box();
     let scale = fp.dx.length_squared() + fp.dy.length_squared();
-    if fp.is_axis_aligned() || fp.area() <= 1e-12 * scale {
+    let area = fp.area();
+    if fp.is_axis_aligned() || area.is_nan() || area <= 1e-12 * scale {
+        return box_average_rec(tex, wrap, lo, hi, stats, rec);
+    }
+    let cells = (hi.x - lo.x + 1.0) * (hi.y - lo.y + 1.0);
+    if cells.is_nan() || cells > MAX_CLIPPED_CELLS {
+        stats.skips.add(
+            "clipping the parallelogram against texel cells",
+            "its bounding box has more than 2²² cells: averaged over the box instead",
+            1,
+        );
         return box_average_rec(tex, wrap, lo, hi, stats, rec);
     }
     // Bring the parallelogram near the texture (whole periods, or slid along a clamped edge).

@@ -66,8 +66,11 @@ impl<T: Texel> SummedAreaTable<T> {
         self.height
     }
 
-    /// The table entry at corner `(i, j)`, `0 ≤ i ≤ W`, `0 ≤ j ≤ H`.
+    /// The table entry at corner `(i, j)`, `0 ≤ i ≤ W`, `0 ≤ j ≤ H` (larger indices are
+    /// clamped to the last corner).
     pub fn entry(&self, i: usize, j: usize) -> T::Wide {
+        let i = i.min(self.width as usize);
+        let j = j.min(self.height as usize);
         self.table[j * (self.width as usize + 1) + i]
     }
 
@@ -126,7 +129,9 @@ impl<T: Texel> SummedAreaTable<T> {
     }
 
     /// The average over the axis-aligned box `[lo, hi]` (texel units; reversed corners are
-    /// swapped, sides thinner than [`MIN_EXTENT`] widened about their centre), in the wide type.
+    /// swapped, sides thinner than [`MIN_EXTENT`] widened and sides longer than
+    /// [`super::footprint::MAX_EXTENT`] shrunk about their centre, non-finite coordinates read
+    /// as 0), in the wide type.
     pub fn box_average(&self, wrap: Wrap, lo: DVec2, hi: DVec2) -> T::Wide {
         self.box_average_rec(
             wrap,
@@ -145,7 +150,12 @@ impl<T: Texel> SummedAreaTable<T> {
         stats: &mut FilterStats,
         rec: &mut impl Recorder<FilterStep>,
     ) -> T::Wide {
-        let (mut lo, mut hi) = (lo.min(hi), lo.max(hi));
+        let (lo, hi) = super::footprint::limit_box(lo, hi);
+        // Near the texture first (whole periods, or slid along a clamped edge), then widened:
+        // so a width lost to rounding far away is restored too.
+        let (x0, x1) = wrap.reduce(lo.x, hi.x, self.width);
+        let (y0, y1) = wrap.reduce(lo.y, hi.y, self.height);
+        let (mut lo, mut hi) = (DVec2::new(x0, y0), DVec2::new(x1, y1));
         let mut widened = false;
         for a in 0..2 {
             if hi[a] - lo[a] < MIN_EXTENT {
@@ -158,8 +168,7 @@ impl<T: Texel> SummedAreaTable<T> {
         if widened {
             stats.widened_boxes += 1;
         }
-        let (x0, x1) = wrap.reduce(lo.x, hi.x, self.width);
-        let (y0, y1) = wrap.reduce(lo.y, hi.y, self.height);
+        let (x0, x1, y0, y1) = (lo.x, hi.x, lo.y, hi.y);
         let s11 = self.corner(wrap, x1, y1, stats);
         let s01 = self.corner(wrap, x0, y1, stats);
         let s10 = self.corner(wrap, x1, y0, stats);

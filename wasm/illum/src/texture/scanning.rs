@@ -107,7 +107,14 @@ impl View {
         let right = forward.cross(DVec3::from(self.up)).normalize_or_zero();
         let up = right.cross(forward);
         let half = DVec2::new(self.width as f64, self.height as f64) * 0.5;
-        let focal = half.y / (self.fov_deg.to_radians() * 0.5).tan();
+        // The field of view clamped as `validate` requires, so the focal length is finite
+        // even for an unvalidated view.
+        let fov = if self.fov_deg.is_finite() {
+            self.fov_deg.clamp(1.0, 170.0)
+        } else {
+            40.0
+        };
+        let focal = half.y / (fov.to_radians() * 0.5).tan();
         Frame {
             eye,
             right,

@@ -147,9 +147,12 @@ impl<T: Texel> Texture<T> {
         &self.texels
     }
 
-    /// Texel `(i, j)`; both indices must be in range (callers wrap or clamp first).
+    /// Texel `(i, j)`. Callers wrap or clamp first (see [`Texture::fetch`]); an index beyond
+    /// the texture is clamped to its last column or row, so the answer is always defined.
     #[inline]
     pub fn get(&self, i: usize, j: usize) -> T {
+        let i = i.min(self.width as usize - 1);
+        let j = j.min(self.height as usize - 1);
         self.texels[j * self.width as usize + i]
     }
 
