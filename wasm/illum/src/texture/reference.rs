@@ -115,10 +115,13 @@ pub(crate) fn box_average_rec<T: Texel>(
     }
     let (sx, sy): (f64, f64) = (wx.iter().map(|w| w.1).sum(), wy.iter().map(|w| w.1).sum());
     let mut sum = T::Wide::default();
+    let w = tex.width() as usize;
     for &(j, wj) in &wy {
+        // The weights' indices are in range by construction: read the row directly.
+        let texels = &tex.texels()[j * w..(j + 1) * w];
         let mut row = T::Wide::default();
         for &(i, wi) in &wx {
-            row = row + tex.get(i, j).widen() * wi;
+            row = row + texels[i].widen() * wi;
         }
         sum = sum + row * wj;
     }
