@@ -430,3 +430,26 @@ fn experiments_rank_the_filters() {
             .all(|p| p.error.is_finite() && p.seconds > 0.0));
     }
 }
+
+#[test]
+fn the_registry_knows_the_texture_experiments() {
+    use illum::measure::experiments::{all, by_name};
+    let names: Vec<String> = all().into_iter().map(|e| e.name).collect();
+    for n in illum::texture::experiment_names() {
+        assert_eq!(names.iter().filter(|m| m.as_str() == n).count(), 1, "{n}");
+        assert_eq!(by_name(n, "{}").unwrap().name, n);
+    }
+    // The filter experiments take the widget's parameters; the others take none.
+    let e = by_name(
+        "texfilter-sat",
+        r#"{"side": 8, "size": 64, "wrap": "clamp"}"#,
+    )
+    .unwrap();
+    let c = measure::run(&e, &InstantClock::new());
+    assert!(c.points.iter().all(|p| p.error < 1e-9));
+    let err = |name: &str, json: &str| by_name(name, json).err().unwrap().to_string();
+    assert!(err("texfilter-mipmap", r#"{"colour": 1}"#).contains("colour"));
+    assert!(err("texfilter-mipmap", r#"{"check": 0}"#).starts_with("check"));
+    assert!(err("texfilter-mipmap", r#"{"side": 0}"#).starts_with("side"));
+    assert!(err("envmap-prefilter-box", r#"{"level": 2}"#).contains("takes none"));
+}

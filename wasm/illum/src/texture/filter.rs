@@ -355,9 +355,11 @@ impl Default for FilterExperimentParams {
 }
 
 /// The ladder of minifications `M` (texels per pixel side) of the experiments: up to 100, i.e.
-/// 10⁴ texels per pixel, on fractional steps so footprints fall off the texel grid.
+/// 10⁴ texels per pixel, on steps that keep the pixel centres off the checkerboard's square
+/// borders (at multiples of 8 every centre sits on one, and bilinear sampling would score a
+/// lucky zero).
 pub const MINIFICATION_LADDER: [f64; 11] =
-    [1.0, 1.5, 2.5, 4.0, 6.3, 10.0, 16.0, 25.0, 40.0, 63.0, 100.0];
+    [1.0, 1.5, 2.5, 3.7, 6.3, 10.0, 15.7, 25.0, 39.7, 63.0, 100.0];
 
 /// The methods measured against the reference.
 pub const MEASURED: [Method; 4] = [

@@ -5,9 +5,30 @@
 //! parameters `(u, v)` (the texture-surface transformation `M_T`) → pixel `(x, y)` (viewing and
 //! projection, `M_VP`). Conventions of the whole module are in [`texels`].
 //!
-//! What a renderer calls, per sample: [`Prepared::sample`] (a texture at a pixel's
-//! [`Footprint`]), and the functions of the modules below for mappings, bumps, environments
-//! and combinations.
+//! The files follow the slides:
+//! - textures: [`texels`] (the array, wrap and clamp), [`mod@decode`] (PNG, JPEG, HDR under limits),
+//!   [`procedural`] (checkerboard, bricks, text);
+//! - the chain: [`mapping`] (`M_T` and its inverse), [`cylinder`] (the quarter cylinder of the
+//!   slides), [`perspective`] (perspective-correct spans), [`scanning`] (forward against
+//!   inverse scanning, with step traces);
+//! - anti-aliasing: [`footprint`], [`sampling`] (nearest, bilinear), [`mipmap`], [`sat`],
+//!   [`mod@reference`] (the exact area average), [`filter`] (the five methods, `illum texfilter`'s
+//!   set-up, the experiments);
+//! - procedural and solid: [`noise`], [`solid`];
+//! - environment: [`environment`] (sphere, cube and latitude-longitude maps, sky and room),
+//!   [`prefilter`] (blurred levels against the lobe integral);
+//! - relief: [`bump`] (the slides' N' and the repairs of its problems), [`displacement`];
+//! - combinations: [`multitexture`];
+//! - plumbing: [`trace`] (step recorders), [`work`] (skipped work, counted).
+//!
+//! What a renderer calls per fragment: [`Prepared::sample`] with the pixel's [`Footprint`]
+//! (from `(s, t)` and its screen derivatives, [`Footprint::from_st`]; the derivatives along a
+//! span from [`PerspectiveSpan::at_with_derivative`]); [`bump::bump_normal`] from
+//! `(P_u, P_v, n, b_u, b_v)` with `b_u, b_v` from [`BumpMap::gradient`];
+//! [`CubeMap::lookup`] / [`CubeMap::lookup_blurred`] or [`DirectionMap::lookup`] at the
+//! reflection direction [`environment::reflect_f32`]; [`SolidTexture::eval`] at the object-space
+//! point; the layers of [`multitexture`]. Per mesh: [`displacement::displace`] returns a
+//! [`crate::geometry::Mesh`].
 
 pub mod bump;
 pub mod cylinder;

@@ -82,7 +82,7 @@ pub(crate) fn axis_weights(x0: f64, x1: f64, n: u32, wrap: Wrap) -> (Weights, bo
 
 /// The exact average of `tex` over the axis-aligned box `[lo, hi]` (texel units), in the wide
 /// type. Degenerate boxes (zero width or height) average the line or point at their limit (see
-/// [`axis_weights`]); reversed corners are swapped, non-finite ones read as 0, and sides
+/// the axis weights); reversed corners are swapped, non-finite ones read as 0, and sides
 /// longer than [`super::footprint::MAX_EXTENT`] are shrunk about their centre.
 pub fn box_average<T: Texel>(tex: &Texture<T>, wrap: Wrap, lo: DVec2, hi: DVec2) -> T::Wide {
     box_average_rec(
