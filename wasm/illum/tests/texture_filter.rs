@@ -453,3 +453,58 @@ fn the_registry_knows_the_texture_experiments() {
     assert!(err("texfilter-mipmap", r#"{"side": 0}"#).starts_with("side"));
     assert!(err("envmap-prefilter-box", r#"{"level": 2}"#).contains("takes none"));
 }
+
+#[test]
+fn step_traces_serialize_with_their_kind() {
+    use illum::texture::bump::{trace_bump, BumpMap};
+    use illum::texture::scanning::{trace_pixel, MappedSurface, View};
+    use illum::texture::TextureSurface;
+    let kinds = |v: serde_json::Value| -> Vec<String> {
+        v["steps"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| s["kind"].as_str().unwrap().to_string())
+            .collect()
+    };
+    let p = Prepared::new(random_texture(32, 32, 1), Wrap::Repeat, Method::Mipmap);
+    let t = serde_json::to_value(p.trace(&Footprint::square(DVec2::splat(9.0), 5.0))).unwrap();
+    assert_eq!(
+        kinds(t.clone()),
+        ["footprint", "level", "bilinear", "bilinear", "blend"]
+    );
+    assert_eq!(t["method"], "mipmap");
+    let level = &t["steps"][1];
+    assert_eq!(level["level"], 2);
+    assert!(level["second_level_skipped"].is_null());
+    let p = Prepared::new(random_texture(32, 32, 1), Wrap::Repeat, Method::Sat);
+    let t = serde_json::to_value(p.trace(&Footprint::square(DVec2::splat(9.0), 5.0))).unwrap();
+    assert_eq!(kinds(t.clone()), ["footprint", "sat_box"]);
+    assert_eq!(t["steps"][1]["sums"].as_array().unwrap().len(), 4);
+    let bump = BumpMap::new(random_texture(8, 8, 2), 0.1, Wrap::Repeat).unwrap();
+    let t = trace_bump(&bump, glam::Vec3::X, glam::Vec3::Y, glam::Vec2::splat(0.5));
+    let v = serde_json::to_value(t).unwrap();
+    assert_eq!(
+        kinds(v.clone()),
+        ["surface", "differences", "terms", "result"]
+    );
+    assert!(v["steps"][1]["b_u"].is_number());
+    let surface = MappedSurface::QuarterCylinder {
+        radius: 1.0,
+        height: 1.0,
+    };
+    let m_t: TextureSurface = serde_json::from_str(r#"{"a_u": 1.5707963267948966}"#).unwrap();
+    let t = trace_pixel(&View::default(), &surface, &m_t, DVec2::splat(64.5)).unwrap();
+    let v = serde_json::to_value(t).unwrap();
+    assert_eq!(
+        kinds(v),
+        [
+            "pixel",
+            "ray",
+            "surface_point",
+            "surface_params",
+            "texture_coords"
+        ]
+    );
+    assert!(serde_json::from_str::<TextureSurface>(r#"{"a_w": 1}"#).is_err());
+}

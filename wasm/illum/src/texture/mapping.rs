@@ -9,8 +9,9 @@ use serde::{Deserialize, Serialize};
 pub const MAX_COEFFICIENT: f64 = 1e12;
 
 /// `M_T` by its six coefficients, named as on the slide.
+/// Missing coefficients in JSON take the identity's values.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[serde(default, deny_unknown_fields)]
 pub struct TextureSurface {
     pub a_u: f64,
     pub b_u: f64,
