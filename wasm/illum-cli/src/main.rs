@@ -9,6 +9,8 @@ mod intersect;
 mod radiosity;
 mod render;
 mod report;
+mod texfilter;
+mod texmap;
 mod trace;
 
 use clap::{Parser, Subcommand};
@@ -45,6 +47,11 @@ enum Command {
     Intersect(intersect::Args),
     /// The closest hit of every ray of a rays file with a scene's objects.
     Cast(cast::Args),
+    /// Filter a minified texture (nearest, bilinear, mip-map, summed-area table or the exact
+    /// reference) and report its RMSE against the exact area average and its time.
+    Texfilter(texfilter::Args),
+    /// Map between a surface point and texture space on the quarter cylinder of the slides.
+    Texmap(texmap::Args),
 }
 
 /// What a subcommand hands back: its JSON object, and the human-readable text for the terminal.
@@ -94,6 +101,8 @@ fn main() -> ExitCode {
         Command::Radiosity(a) => a.json,
         Command::Intersect(a) => a.json(),
         Command::Cast(a) => a.json,
+        Command::Texfilter(a) => a.json,
+        Command::Texmap(a) => a.json(),
     };
     let outcome = std::panic::catch_unwind(|| match &cli.command {
         Command::Render(a) => render::run(a),
@@ -105,6 +114,8 @@ fn main() -> ExitCode {
         Command::Radiosity(a) => radiosity::run(a),
         Command::Intersect(a) => intersect::run(a),
         Command::Cast(a) => cast::run(a),
+        Command::Texfilter(a) => texfilter::run(a),
+        Command::Texmap(a) => texmap::run(a),
     });
     match outcome {
         Ok(Ok(out)) => {
