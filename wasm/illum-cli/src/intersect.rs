@@ -11,6 +11,7 @@
 //! the f32 results. Also printed: `discriminant` (as the method computes it, per unit length²),
 //! `precision` and `method`.
 
+use crate::args::{parse_number, parse_vec3};
 use crate::Output;
 use glam::{DVec3, Vec3};
 use illum::ray::real::{Real, Vector};
@@ -71,30 +72,6 @@ pub struct SphereArgs {
     /// Print one JSON object instead of text.
     #[arg(long)]
     pub json: bool,
-}
-
-/// Parses one number of flag `flag`.
-pub fn parse_number(flag: &str, text: &str) -> Result<f64, String> {
-    text.trim()
-        .parse::<f64>()
-        .map_err(|_| format!("{flag}: '{text}' is not a number"))
-}
-
-/// Parses `x,y,z` for flag `flag` (finite components).
-pub fn parse_vec3(flag: &str, text: &str) -> Result<DVec3, String> {
-    let parts: Vec<&str> = text.split(',').collect();
-    if parts.len() != 3 {
-        return Err(format!("{flag}: expected x,y,z, got '{text}'"));
-    }
-    let mut v = [0.0; 3];
-    for (slot, p) in v.iter_mut().zip(&parts) {
-        *slot = parse_number(flag, p)?;
-    }
-    let v = DVec3::from(v);
-    if !v.is_finite() {
-        return Err(format!("{flag}: must be finite, got '{text}'"));
-    }
-    Ok(v)
 }
 
 /// The inputs in precision `V`, each checked to survive the rounding (finite, and the

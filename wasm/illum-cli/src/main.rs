@@ -1,14 +1,17 @@
 //! `illum`: the command-line face of the Illum core. Every subcommand takes `--json` and then
 //! prints exactly one JSON object on stdout; bad input exits with status 2 and one line on stderr.
 
+mod args;
 mod cast;
 mod catalog;
 mod formfactor;
+mod fresnel;
 mod gouraud;
 mod intersect;
 mod radiosity;
 mod render;
 mod report;
+mod shade;
 mod texfilter;
 mod texmap;
 mod trace;
@@ -29,6 +32,10 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
+    /// The illumination model at one point (ambient, diffuse, specular), in f64.
+    Shade(shade::Args),
+    /// The Fresnel reflectance of an interface, exact and by Schlick, in f64.
+    Fresnel(fresnel::Args),
     /// Render a scene of the catalog or a scene file to a PNG file.
     Render(render::Args),
     /// Run a step trace of the catalog and print its steps.
@@ -93,6 +100,8 @@ fn main() -> ExitCode {
     };
     let json = match &cli.command {
         Command::Render(a) => a.json,
+        Command::Shade(a) => a.json,
+        Command::Fresnel(a) => a.json,
         Command::Trace(a) => a.json,
         Command::Catalog(a) => a.json,
         Command::Report(a) => a.json,
@@ -106,6 +115,8 @@ fn main() -> ExitCode {
     };
     let outcome = std::panic::catch_unwind(|| match &cli.command {
         Command::Render(a) => render::run(a),
+        Command::Shade(a) => shade::run(a),
+        Command::Fresnel(a) => fresnel::run(a),
         Command::Trace(a) => trace::run(a),
         Command::Catalog(a) => catalog::run(a),
         Command::Report(a) => report::run(a),

@@ -117,6 +117,48 @@ pub fn to_byte(v: f32) -> u8 {
     unsafe { x.min(255.0).to_int_unchecked::<u8>() }
 }
 
+/// How intensities above 1 are shown: clamped (the default: over-exposed pixels saturate), or
+/// mapped by Reinhard's `c/(1 + c)` per channel, which keeps every intensity distinguishable.
+#[derive(
+    Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize, ts_rs::TS,
+)]
+#[serde(rename_all = "snake_case")]
+pub enum Tone {
+    #[default]
+    Clamp,
+    Reinhard,
+}
+
+/// [`from_rgb`] with a tone mapping; also returns how many pixels had a channel above 1 (the
+/// pixels clamping clips).
+pub fn from_rgb_tone<T: AsRef<[f32; 3]>>(
+    width: u32,
+    height: u32,
+    values: &[T],
+    tone: Tone,
+) -> (RgbaImage, u64) {
+    let clipped = values
+        .iter()
+        .filter(|v| v.as_ref().iter().any(|&c| c > 1.0))
+        .count() as u64;
+    let img = match tone {
+        Tone::Clamp => from_rgb(width, height, values),
+        Tone::Reinhard => {
+            let mapped: Vec<glam::Vec3> = values
+                .iter()
+                .map(|v| {
+                    glam::Vec3::from(
+                        v.as_ref()
+                            .map(|c| if c > 0.0 { c / (1.0 + c) } else { 0.0 }),
+                    )
+                })
+                .collect();
+            from_rgb(width, height, &mapped)
+        }
+    };
+    (img, clipped)
+}
+
 /// Row-major RGB values (each channel clamped to [0, 1]) as opaque pixels of a `width × height`
 /// image; missing values stay black. The per-frame conversion of every renderer, so it runs over
 /// the pixels in one pass.
@@ -139,6 +181,22 @@ pub fn from_rgb<T: AsRef<[f32; 3]>>(width: u32, height: u32, values: &[T]) -> Rg
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn tone_mapping_counts_the_clipped_pixels() {
+        let v = [
+            glam::Vec3::new(0.5, 0.5, 0.5),
+            glam::Vec3::new(2.0, 0.1, 0.1),
+            glam::Vec3::new(1.0, 1.0, 1.0),
+        ];
+        let (img, clipped) = from_rgb_tone(3, 1, &v, Tone::Clamp);
+        assert_eq!(clipped, 1);
+        assert_eq!(&img.pixels[4..8], &[255, 26, 26, 255]);
+        let (img, _) = from_rgb_tone(3, 1, &v, Tone::Reinhard);
+        // 2/(1 + 2) = 2/3 → 170; 1/(1 + 1) = 1/2 → 128.
+        assert_eq!(&img.pixels[4..7], &[170, 23, 23]);
+        assert_eq!(img.pixels[8], 128);
+    }
 
     #[test]
     fn bytes_are_clamped_and_finite() {

@@ -11,6 +11,7 @@
 pub mod bezier;
 pub mod cylinder;
 pub mod mesh;
+pub mod solids;
 pub mod sphere;
 pub mod surface;
 pub mod teapot;
@@ -18,6 +19,7 @@ pub mod teapot;
 pub use bezier::BicubicPatch;
 pub use cylinder::cylinder;
 pub use mesh::{face_normal, vertex_normals, Mesh};
+pub use solids::{aabb_box, cone, plane_patch};
 pub use sphere::uv_sphere;
 pub use surface::Surface;
 pub use teapot::{teapot, teapot_patches};

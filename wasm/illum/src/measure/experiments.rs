@@ -13,6 +13,7 @@ pub fn all() -> Vec<Experiment> {
         .chain(crate::radiosity::experiments())
         .chain(crate::ray::experiments())
         .chain(crate::texture::experiments())
+        .chain(crate::shading::experiments::experiments())
         .collect()
 }
 

@@ -589,8 +589,16 @@ pub fn draw_scene(
             scene.objects.len()
         )));
     }
-    let plan = plan(scene);
+    let mut plan = plan(scene);
     let lighting = plan.lighting::<Vec3>(scene);
+    // The polygon renderer casts no shadow feelers at all: say so where the scene has shadows.
+    plan.skipped.retain(|s| s.pass != "shadow feelers");
+    if plan.shadows.iter().any(|&s| s) {
+        plan.skipped.push(Skipped::new(
+            "shadows",
+            "the polygon renderer casts no shadow feelers (the ray tracer does)",
+        ));
+    }
     renderer.clear();
     let mut stats = Stats::default();
     for (k, mesh) in meshes.iter().enumerate() {

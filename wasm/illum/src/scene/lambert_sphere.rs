@@ -344,7 +344,7 @@ mod tests {
         };
         let out = all(&p, 16, 16);
         assert_eq!(out.stats.work.diffuse_evaluations, 0);
-        assert_eq!(out.stats.skipped[0].pass, "diffuse");
+        assert!(out.stats.skipped.iter().any(|s| s.pass == "diffuse"));
         assert!(out.stats.work.shaded_samples > 0);
     }
 

@@ -22,6 +22,7 @@ pub use object::{Normals, Object};
 pub use plan::{plan, Plan};
 
 use crate::error::Error;
+use crate::image::Tone;
 use crate::light::{Light, MAX_INTENSITY};
 use crate::raster::Camera;
 use crate::shading::{Material, Rgb, Specular};
@@ -62,6 +63,28 @@ pub struct Scene {
     pub lights: Vec<Light>,
     pub materials: BTreeMap<String, Material>,
     pub objects: Vec<Object>,
+    /// Depth fog (an atmospheric effect of "Other Aspects"), none by default.
+    pub fog: Option<Fog>,
+    /// How intensities above 1 are shown.
+    pub tone: Tone,
+}
+
+/// Depth fog: a point at distance `d` from the eye keeps the fraction `f = e^(−density·d)` of its
+/// own intensity, and the rest is the fog's colour: `I' = f·I + (1 − f)·I_fog`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
+#[serde(default, deny_unknown_fields)]
+pub struct Fog {
+    pub colour: Rgb,
+    pub density: f64,
+}
+
+impl Default for Fog {
+    fn default() -> Self {
+        Fog {
+            colour: Rgb::grey(0.7),
+            density: 0.1,
+        }
+    }
 }
 
 impl Default for Scene {
@@ -76,6 +99,8 @@ impl Default for Scene {
             }],
             materials: BTreeMap::new(),
             objects: Vec::new(),
+            fog: None,
+            tone: Tone::Clamp,
         }
     }
 }
@@ -95,11 +120,22 @@ impl Params for Scene {
                 },
             ),
             required("objects", list(Object::spec(), MAX_OBJECTS)),
+            field(
+                "fog",
+                crate::spec::optional(object(vec![
+                    field("colour", colour(0.0, MAX_INTENSITY)),
+                    field("density", crate::spec::number(0.0, 1e3)),
+                ])),
+            ),
+            field("tone", choice(&["clamp", "reinhard"])),
         ])
     }
 
     fn check(&self) -> Result<(), Error> {
         self.camera.check()?;
+        for (k, l) in self.lights.iter().enumerate() {
+            l.check(&format!("lights[{k}]"))?;
+        }
         for (k, o) in self.objects.iter().enumerate() {
             let name = o.material();
             if name != object::DEFAULT_MATERIAL && !self.materials.contains_key(name) {
@@ -203,7 +239,7 @@ mod tests {
         assert_eq!(err("{}"), "objects: missing (it has no default)");
         assert_eq!(
             err(r#"{"objects": [{"type": "torus"}]}"#),
-            "objects[0].type: unknown type 'torus' (known: sphere, mesh, teapot, cylinder)"
+            "objects[0].type: unknown type 'torus' (known: sphere, mesh, teapot, cylinder, plane, box, cone)"
         );
         // The documented limits themselves are accepted.
         assert!(Scene::from_json(r#"{"camera": {"near": 1e-6}, "objects": []}"#).is_ok());

@@ -41,6 +41,12 @@ fn cylinder_tessellation() -> u32 {
 fn yes() -> bool {
     true
 }
+fn plane_size() -> f64 {
+    10.0
+}
+fn plane_tessellation() -> u32 {
+    8
+}
 
 /// An object of the scene description.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ts_rs::TS)]
@@ -86,6 +92,38 @@ pub enum Object {
         caps: bool,
         #[serde(default)]
         normals: Normals,
+        #[serde(default = "default_material")]
+        material: String,
+    },
+    /// The plane through `point` with normal `normal`; the rasterizer draws the square of half
+    /// side `size` around `point`, as a `tessellation × tessellation` grid.
+    Plane {
+        point: [f64; 3],
+        normal: [f64; 3],
+        #[serde(default = "plane_size")]
+        size: f64,
+        #[serde(default = "plane_tessellation")]
+        tessellation: u32,
+        #[serde(default = "default_material")]
+        material: String,
+    },
+    /// The axis-aligned box `[min, max]`.
+    Box {
+        min: [f64; 3],
+        max: [f64; 3],
+        #[serde(default = "default_material")]
+        material: String,
+    },
+    /// A cone standing on `base` along +z, apex `height` above it.
+    Cone {
+        #[serde(default)]
+        base: [f64; 3],
+        radius: f64,
+        height: f64,
+        #[serde(default = "cylinder_tessellation")]
+        tessellation: u32,
+        #[serde(default = "yes")]
+        caps: bool,
         #[serde(default = "default_material")]
         material: String,
     },
@@ -161,6 +199,35 @@ impl Object {
                         material(),
                     ],
                 ),
+                variant(
+                    "plane",
+                    vec![
+                        required("point", point(MAX_COORDINATE)),
+                        required("normal", crate::spec::direction(MAX_COORDINATE)),
+                        field("size", positive(MAX_COORDINATE)),
+                        field("tessellation", integer(1, 256)),
+                        material(),
+                    ],
+                ),
+                variant(
+                    "box",
+                    vec![
+                        required("min", point(MAX_COORDINATE)),
+                        required("max", point(MAX_COORDINATE)),
+                        material(),
+                    ],
+                ),
+                variant(
+                    "cone",
+                    vec![
+                        field("base", point(MAX_COORDINATE)),
+                        required("radius", positive(MAX_COORDINATE)),
+                        required("height", positive(MAX_COORDINATE)),
+                        field("tessellation", integer(3, divisions)),
+                        field("caps", Kind::Boolean),
+                        material(),
+                    ],
+                ),
             ],
         }
     }
@@ -171,12 +238,87 @@ impl Object {
             Object::Sphere { material, .. }
             | Object::Mesh { material, .. }
             | Object::Teapot { material, .. }
-            | Object::Cylinder { material, .. } => material,
+            | Object::Cylinder { material, .. }
+            | Object::Plane { material, .. }
+            | Object::Box { material, .. }
+            | Object::Cone { material, .. } => material,
+        }
+    }
+
+    /// Whether the object is convex (then it cannot shadow itself: where it faces away from a
+    /// light, `N·L ≤ 0` already leaves that light out). Meshes and the teapot may not be.
+    pub fn is_convex(&self) -> bool {
+        !matches!(self, Object::Mesh { .. } | Object::Teapot { .. })
+    }
+
+    /// A sphere `(centre, radius)` holding the object, or `None` for an unbounded plane.
+    pub fn bounding_sphere(&self) -> Option<(glam::DVec3, f64)> {
+        use glam::DVec3;
+        let from_points = |pts: &mut dyn Iterator<Item = DVec3>| {
+            let pts: Vec<DVec3> = pts.collect();
+            let (lo, hi) = pts.iter().fold(
+                (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
+                |(lo, hi), p| (lo.min(*p), hi.max(*p)),
+            );
+            let c = 0.5 * (lo + hi);
+            let r = pts.iter().map(|p| p.distance(c)).fold(0.0, f64::max);
+            if pts.is_empty() {
+                None
+            } else {
+                Some((c, r))
+            }
+        };
+        match self {
+            Object::Sphere { center, radius, .. } => Some((DVec3::from(*center), *radius)),
+            Object::Plane { .. } => None,
+            Object::Box { min, max, .. } => {
+                let (a, b) = (DVec3::from(*min), DVec3::from(*max));
+                Some((0.5 * (a + b), 0.5 * a.distance(b)))
+            }
+            Object::Cylinder {
+                base,
+                radius,
+                height,
+                ..
+            } => Some((
+                DVec3::from(*base) + DVec3::new(0.0, 0.0, height / 2.0),
+                radius.hypot(height / 2.0),
+            )),
+            Object::Cone {
+                base,
+                radius,
+                height,
+                ..
+            } => Some((
+                DVec3::from(*base) + DVec3::new(0.0, 0.0, height / 2.0),
+                radius.hypot(height / 2.0),
+            )),
+            Object::Mesh { positions, .. } => from_points(
+                &mut positions
+                    .chunks_exact(3)
+                    .map(|c| DVec3::new(c[0], c[1], c[2])),
+            ),
+            Object::Teapot { .. } => from_points(
+                &mut crate::geometry::teapot_patches()
+                    .iter()
+                    .flat_map(|p| p.control.iter().flatten().copied()),
+            ),
         }
     }
 
     /// Rules beyond single fields; `path` names the object (`objects[2]`).
     pub fn check(&self, path: &str) -> Result<(), Error> {
+        if let Object::Box { min, max, .. } = self {
+            if let Some(k) = (0..3).find(|&k| max[k] < min[k]) {
+                return Err(Error::param(
+                    format!("{path}.max[{k}]"),
+                    format!(
+                        "must not be below min[{k}] = {}",
+                        crate::error::fmt_num(min[k])
+                    ),
+                ));
+            }
+        }
         if let Object::Mesh {
             positions, indices, ..
         } = self
@@ -244,7 +386,10 @@ impl Object {
             Object::Sphere { material, .. }
             | Object::Mesh { material, .. }
             | Object::Teapot { material, .. }
-            | Object::Cylinder { material, .. } => *material = name,
+            | Object::Cylinder { material, .. }
+            | Object::Plane { material, .. }
+            | Object::Box { material, .. }
+            | Object::Cone { material, .. } => *material = name,
         }
     }
 
@@ -302,6 +447,37 @@ impl Object {
                 }
                 (m, *normals)
             }
+            Object::Plane {
+                point,
+                normal,
+                size,
+                tessellation,
+                ..
+            } => (
+                crate::geometry::plane_patch(v3(point), v3(normal), *size as f32, *tessellation)?,
+                Normals::Surface,
+            ),
+            Object::Box { min, max, .. } => (
+                crate::geometry::aabb_box(v3(min), v3(max))?,
+                Normals::Surface,
+            ),
+            Object::Cone {
+                base,
+                radius,
+                height,
+                tessellation,
+                caps,
+                ..
+            } => (
+                crate::geometry::cone(
+                    v3(base),
+                    *radius as f32,
+                    *height as f32,
+                    *tessellation,
+                    *caps,
+                )?,
+                Normals::Surface,
+            ),
         };
         if normals == Normals::Averaged && !matches!(self, Object::Mesh { .. }) {
             mesh.average_normals();

@@ -2,8 +2,9 @@
 //! `materials` and the specular form a scene uses.
 
 use super::colour::Rgb;
+use super::fresnel::Medium;
 use super::real::{Real, Vector};
-use crate::spec::{colour, field, number, object, Kind};
+use crate::spec::{choice, colour, field, number, object, Kind};
 use serde::{Deserialize, Serialize};
 
 /// Largest accepted specular exponent `n_s`.
@@ -37,6 +38,9 @@ pub struct Material {
     pub kr: Rgb,
     pub kt: Rgb,
     pub eta: f64,
+    /// A medium whose Fresnel reflectance `W(θ)` replaces `k_s` (slide "Fresnel Specular
+    /// Reflection Coefficient"); `none` keeps the constant `k_s`.
+    pub fresnel: Medium,
 }
 
 impl Default for Material {
@@ -49,6 +53,7 @@ impl Default for Material {
             kr: Rgb::grey(0.0),
             kt: Rgb::grey(0.0),
             eta: 1.5,
+            fresnel: Medium::None,
         }
     }
 }
@@ -65,6 +70,19 @@ impl Material {
             field("kr", colour(0.0, 1.0)),
             field("kt", colour(0.0, 1.0)),
             field("eta", number(1.0, 10.0)),
+            field(
+                "fresnel",
+                choice(&[
+                    "none",
+                    "glass",
+                    "water",
+                    "diamond",
+                    "gold",
+                    "silver",
+                    "aluminium",
+                    "copper",
+                ]),
+            ),
         ])
     }
 
@@ -77,6 +95,7 @@ impl Material {
             ks: V::from_f64s(self.ks.0),
             ns: <V::S as Real>::from_f64(self.ns),
             ns_whole: (whole && <V::S as Real>::FAST_WHOLE_POWERS).then_some(self.ns as i32),
+            fresnel: self.fresnel,
         }
     }
 }
@@ -90,4 +109,6 @@ pub struct Coefficients<V: Vector> {
     pub ns: V::S,
     /// `n_s` as a whole number, when the precision's fast path raises to it by squaring.
     pub ns_whole: Option<i32>,
+    /// The medium whose `W(θ)` replaces `k_s` (none: `k_s`).
+    pub fresnel: Medium,
 }

@@ -4,6 +4,8 @@
 
 pub mod ambient;
 pub mod colour;
+pub mod experiments;
+pub mod fresnel;
 pub mod lambert;
 pub mod material;
 pub mod model;
@@ -12,8 +14,9 @@ pub mod specular;
 
 pub use ambient::ambient;
 pub use colour::{luminance, Rgb};
+pub use fresnel::Medium;
 pub use lambert::{ambient_plus_diffuse, lambert, lambert_cos};
 pub use material::{Coefficients, Material, Specular, MAX_EXPONENT};
-pub use model::{Lighting, Passes, Terms};
+pub use model::{Lighting, Occlusion, Passes, ShadeWork, Terms, Unoccluded};
 pub use real::{Real, Vector};
 pub use specular::{halfway, lobe, lobe_with, reflect};

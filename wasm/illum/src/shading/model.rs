@@ -8,10 +8,12 @@
 //! passes the scene's [`crate::scene::Plan`] leaves out are not evaluated at all.
 
 use super::colour::Rgb;
+use super::fresnel::Medium;
 use super::material::{Coefficients, Specular};
 use super::real::{Real, Vector};
 use super::specular::{lobe_with, reflect};
 use crate::light::{Light, LightAt};
+use crate::sample::Rng;
 use serde::Serialize;
 
 /// Which terms a renderer evaluates (from the scene's plan).
@@ -30,14 +32,65 @@ impl Default for Passes {
     }
 }
 
+/// What stands between a surface point and a light: the shadow feelers of a renderer that can
+/// cast them. The model asks only for the lights the scene's plan marks as occludable.
+pub trait Occlusion<V: Vector> {
+    /// Whether something blocks the feeler from `p` (normal `n`) towards the light, along the
+    /// unit direction `l`, before `distance` (the slide's `P + s·(L − P)`, `0 < s < 1`).
+    fn blocked(&mut self, p: V, n: V, l: V, distance: V::S) -> bool;
+
+    /// For an area light with these corners: `Some(true)` when the whole rectangle is seen from
+    /// `p` unblocked, `Some(false)` when all of it is hidden, `None` when that is not known. An
+    /// exact answer lets the model leave out every sample's feeler.
+    fn area(&mut self, _p: V, _n: V, _corners: &[V; 4]) -> Option<bool> {
+        None
+    }
+}
+
+/// Nothing ever blocks the light (the rasterizer casts no shadows).
+pub struct Unoccluded;
+
+impl<V: Vector> Occlusion<V> for Unoccluded {
+    fn blocked(&mut self, _: V, _: V, _: V, _: V::S) -> bool {
+        false
+    }
+    fn area(&mut self, _: V, _: V, _: &[V; 4]) -> Option<bool> {
+        Some(true)
+    }
+}
+
+/// The work of shading, by kind (added up over a frame by the renderer).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, ts_rs::TS)]
+pub struct ShadeWork {
+    /// Light samples evaluated (one per light, n² per area light).
+    pub light_samples: u64,
+    /// Shadow feelers asked for.
+    pub shadow_feelers: u64,
+    /// Area-light samples whose feeler was left out because the whole light was known to be
+    /// visible or hidden.
+    pub feelers_saved: u64,
+}
+
+impl std::ops::AddAssign for ShadeWork {
+    fn add_assign(&mut self, o: ShadeWork) {
+        self.light_samples += o.light_samples;
+        self.shadow_feelers += o.shadow_feelers;
+        self.feelers_saved += o.feelers_saved;
+    }
+}
+
 /// The lights and the ambient light of a scene, prepared for one precision.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Lighting<V: Vector> {
     /// The ambient intensity `I_a`.
     pub ambient: V,
     pub lights: Vec<LightAt<V>>,
+    /// Per light: whether something in the scene can block it (only then are feelers cast).
+    pub occludable: Vec<bool>,
     pub specular: Specular,
     pub passes: Passes,
+    /// Depth fog `(colour, density)`: see [`crate::scene::Fog`].
+    pub fog: Option<(V, V::S)>,
 }
 
 /// The three terms of the model at one point, each summed over the lights.
@@ -50,59 +103,71 @@ pub struct Terms<V: Vector + Serialize> {
 
 impl<V: Vector> Lighting<V> {
     /// The lighting of a scene. `lights` are the lights that contribute (the plan drops the
-    /// others before this is called).
+    /// others before this is called); none is occludable until the plan says so.
     pub fn new(ambient: Rgb, lights: &[Light], specular: Specular, passes: Passes) -> Self {
         Lighting {
             ambient: V::from_f64s(ambient.0),
             lights: lights.iter().map(Light::at).collect(),
+            occludable: vec![false; lights.len()],
             specular,
             passes,
+            fog: None,
         }
     }
 
-    /// The intensity (RGB) at surface point `p` with normal `n`, seen from `eye`.
+    /// The intensity (RGB) at surface point `p` with normal `n`, seen from `eye`, with nothing
+    /// in the way of any light (area lights at their cells' centres).
     ///
     /// `n` is normalised here. Degenerate cases: a zero or non-finite `n` gives the ambient term
     /// only; a light behind the surface (`N·L ≤ 0`, also `L = −N`) or at `p` itself contributes
     /// nothing, and then no specular either, so a highlight never shows through the back;
     /// `eye = p` uses `V = N`; `L = −V` has no halfway vector and no Blinn highlight; every
-    /// exponent `n_s ≥ 0` gives a finite, bounded term (see [`lobe`]).
+    /// exponent `n_s ≥ 0` gives a finite, bounded term (see [`super::lobe`]).
     pub fn shade(&self, m: &Coefficients<V>, p: V, n: V, eye: V) -> V {
+        self.shade_with(
+            m,
+            p,
+            n,
+            eye,
+            &mut Unoccluded,
+            None,
+            &mut ShadeWork::default(),
+        )
+    }
+
+    /// [`Lighting::shade`] with shadows: each sample of an occludable light counts only if
+    /// `occlusion` finds nothing in its way; `rng` jitters area-light samples.
+    #[allow(clippy::too_many_arguments)]
+    pub fn shade_with<O: Occlusion<V>>(
+        &self,
+        m: &Coefficients<V>,
+        p: V,
+        n: V,
+        eye: V,
+        occlusion: &mut O,
+        rng: Option<&mut Rng>,
+        work: &mut ShadeWork,
+    ) -> V {
         // The order of operations is the slide's sum, kept fixed: a grey scene gives the same
         // bits in every channel as the scalar model did.
         let mut i = m.ka * self.ambient;
-        let n = n.normalize_or_zero();
-        if n == V::ZERO || !n.is_finite() {
-            return i;
-        }
-        let v = (eye - p).try_normalize().unwrap_or(n);
-        for light in &self.lights {
-            let (l, il) = light.incident(p);
-            let n_dot_l = n.dot(l);
-            if n_dot_l <= V::S::ZERO {
-                continue;
-            }
+        self.each_sample(p, n, eye, occlusion, rng, work, |il, n, l, v, n_dot_l| {
             let mut term = if self.passes.diffuse {
                 m.kd * n_dot_l
             } else {
                 V::ZERO
             };
             if self.passes.specular {
-                term += m.ks * self.lobe(n, l, v, m);
+                term += self.ks(m, n_dot_l) * self.lobe(n, l, v, m);
             }
             i += il * term;
+        });
+        if let Some((colour, density)) = self.fog {
+            // I' = f·I + (1 − f)·I_fog with f = e^(−density·d).
+            let f = (-(density * (eye - p).length_squared().sqrt())).exp();
+            i = i * f + colour * (V::S::ONE - f);
         }
         i
-    }
-
-    /// The cosine power of the specular term for unit `n`, `l`, `v`.
-    #[inline]
-    fn lobe(&self, n: V, l: V, v: V, m: &Coefficients<V>) -> V::S {
-        let c = match self.specular {
-            Specular::Blinn => n.dot((l + v).normalize_or_zero()),
-            Specular::Phong => v.dot(reflect(l, n)),
-        };
-        lobe_with(c, m.ns, m.ns_whole)
     }
 
     /// The model's three terms separately (for the CLI's `shade` and the widgets that show each
@@ -116,25 +181,103 @@ impl<V: Vector> Lighting<V> {
             diffuse: V::ZERO,
             specular: V::ZERO,
         };
+        let mut work = ShadeWork::default();
+        self.each_sample(
+            p,
+            n,
+            eye,
+            &mut Unoccluded,
+            None,
+            &mut work,
+            |il, n, l, v, n_dot_l| {
+                if self.passes.diffuse {
+                    t.diffuse += il * (m.kd * n_dot_l);
+                }
+                if self.passes.specular {
+                    t.specular += il * (self.ks(m, n_dot_l) * self.lobe(n, l, v, m));
+                }
+            },
+        );
+        t
+    }
+
+    /// Calls `f(I_l, N, L, V, N·L)` for every light sample that reaches the front of the surface
+    /// at `p` unblocked, with unit `N`, `L`, `V`.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn each_sample<O: Occlusion<V>>(
+        &self,
+        p: V,
+        n: V,
+        eye: V,
+        occlusion: &mut O,
+        mut rng: Option<&mut Rng>,
+        work: &mut ShadeWork,
+        mut f: impl FnMut(V, V, V, V, V::S),
+    ) {
         let n = n.normalize_or_zero();
         if n == V::ZERO || !n.is_finite() {
-            return t;
+            return;
         }
         let v = (eye - p).try_normalize().unwrap_or(n);
-        for light in &self.lights {
-            let (l, il) = light.incident(p);
-            let n_dot_l = n.dot(l);
-            if n_dot_l <= V::S::ZERO {
-                continue;
+        for (light, &occludable) in self.lights.iter().zip(&self.occludable) {
+            let samples = light.samples();
+            // An area light seen whole (or hidden whole) needs no feeler per sample.
+            let mut feelers = occludable;
+            if occludable {
+                if let Some(corners) = light.corners() {
+                    match occlusion.area(p, n, &corners) {
+                        Some(true) => {
+                            feelers = false;
+                            work.feelers_saved += samples as u64;
+                        }
+                        Some(false) => {
+                            work.feelers_saved += samples as u64;
+                            continue;
+                        }
+                        None => {}
+                    }
+                }
             }
-            if self.passes.diffuse {
-                t.diffuse += il * (m.kd * n_dot_l);
-            }
-            if self.passes.specular {
-                t.specular += il * (m.ks * self.lobe(n, l, v, m));
+            for k in 0..samples {
+                let Some(inc) = light.incident(p, k, rng.as_deref_mut()) else {
+                    continue;
+                };
+                work.light_samples += 1;
+                let n_dot_l = n.dot(inc.l);
+                if n_dot_l <= V::S::ZERO {
+                    continue;
+                }
+                if feelers {
+                    work.shadow_feelers += 1;
+                    if occlusion.blocked(p, n, inc.l, inc.distance) {
+                        continue;
+                    }
+                }
+                f(inc.intensity, n, inc.l, v, n_dot_l);
             }
         }
-        t
+    }
+
+    /// The specular coefficient: `k_s`, or the Fresnel reflectance `W(θ)` of the material's
+    /// medium at the angle of incidence (`cos θ = N·L`).
+    #[inline]
+    fn ks(&self, m: &Coefficients<V>, n_dot_l: V::S) -> V {
+        if m.fresnel == Medium::None {
+            return m.ks;
+        }
+        let w = m.fresnel.reflectance(n_dot_l);
+        V::new(w[0], w[1], w[2])
+    }
+
+    /// The cosine power of the specular term for unit `n`, `l`, `v`.
+    #[inline]
+    fn lobe(&self, n: V, l: V, v: V, m: &Coefficients<V>) -> V::S {
+        let c = match self.specular {
+            Specular::Blinn => n.dot((l + v).normalize_or_zero()),
+            Specular::Phong => v.dot(reflect(l, n)),
+        };
+        lobe_with(c, m.ns, m.ns_whole)
     }
 }
 
@@ -209,6 +352,7 @@ mod tests {
                 Light::Point {
                     position: [0.0; 3],
                     intensity: Rgb::grey(1.0),
+                    attenuation: Default::default(),
                 },
             ],
             Specular::Blinn,
@@ -252,6 +396,7 @@ mod tests {
                 Light::Point {
                     position: [r() * 5.0, r() * 5.0, 3.0 + r()],
                     intensity: Rgb([1.0, 0.5 + 0.4 * r(), 0.7]),
+                    attenuation: Default::default(),
                 },
             ];
             let mat = Material {
@@ -287,5 +432,130 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// Blocks every feeler whose direction has a negative x (the left half of the sky).
+    struct LeftHalfBlocked;
+    impl Occlusion<DVec3> for LeftHalfBlocked {
+        fn blocked(&mut self, _: DVec3, _: DVec3, l: DVec3, _: f64) -> bool {
+            l.x < 0.0
+        }
+    }
+
+    /// Always answers the area question with `verdict`.
+    struct Whole(bool);
+    impl Occlusion<DVec3> for Whole {
+        fn blocked(&mut self, _: DVec3, _: DVec3, _: DVec3, _: f64) -> bool {
+            !self.0
+        }
+        fn area(&mut self, _: DVec3, _: DVec3, _: &[DVec3; 4]) -> Option<bool> {
+            Some(self.0)
+        }
+    }
+
+    fn area_above(samples: u32) -> Light {
+        Light::Area {
+            corner: [-1.0, 1.0, 2.0],
+            u: [2.0, 0.0, 0.0],
+            v: [0.0, -2.0, 0.0],
+            intensity: Rgb::grey(1.0),
+            samples,
+            sampling: crate::light::Sampling::Regular,
+        }
+    }
+
+    #[test]
+    fn an_area_light_integrates_cosines_and_casts_half_shadows() {
+        let mut lit = Lighting::<DVec3>::new(
+            Rgb::grey(0.0),
+            &[area_above(32)],
+            Specular::Blinn,
+            Passes::default(),
+        );
+        let m = material(0.0, 1.0, 0.0, 1.0).coefficients::<DVec3>();
+        let i = lit.shade(&m, DVec3::ZERO, DVec3::Z, DVec3::Z * 5.0).x;
+        // The mean of cos θ_out · cos θ_in = h²/(h² + x² + y²) over the square |x|, |y| ≤ 1 at
+        // h = 2, by a fine midpoint sum here.
+        let n = 2000;
+        let mut want = 0.0;
+        for a in 0..n {
+            for b in 0..n {
+                let (x, y) = (
+                    -1.0 + (a as f64 + 0.5) * 2.0 / n as f64,
+                    -1.0 + (b as f64 + 0.5) * 2.0 / n as f64,
+                );
+                want += 4.0 / (4.0 + x * x + y * y);
+            }
+        }
+        want /= (n * n) as f64;
+        assert!((i - want).abs() < 1e-4, "{i} vs {want}");
+        // Occluded: the left half of the light is hidden, symmetric, so half the light remains.
+        lit.occludable = vec![true];
+        let mut work = ShadeWork::default();
+        let half = lit
+            .shade_with(
+                &m,
+                DVec3::ZERO,
+                DVec3::Z,
+                DVec3::Z,
+                &mut LeftHalfBlocked,
+                None,
+                &mut work,
+            )
+            .x;
+        assert!((half - i / 2.0).abs() < 1e-12, "{half} vs {}", i / 2.0);
+        assert_eq!(work.shadow_feelers, 32 * 32);
+        // A light known to be whole needs no feeler; one known hidden gives nothing.
+        let mut work = ShadeWork::default();
+        let whole = lit.shade_with(
+            &m,
+            DVec3::ZERO,
+            DVec3::Z,
+            DVec3::Z,
+            &mut Whole(true),
+            None,
+            &mut work,
+        );
+        assert_eq!((work.shadow_feelers, work.feelers_saved), (0, 1024));
+        assert!((whole.x - i).abs() < 1e-12);
+        let dark = lit.shade_with(
+            &m,
+            DVec3::ZERO,
+            DVec3::Z,
+            DVec3::Z,
+            &mut Whole(false),
+            None,
+            &mut work,
+        );
+        assert_eq!(dark, DVec3::ZERO);
+    }
+
+    #[test]
+    fn fog_and_fresnel_by_hand() {
+        let mut lit = Lighting::<DVec3>::new(
+            Rgb::grey(1.0),
+            &[sun([0.0, 0.0, 1.0], 1.0)],
+            Specular::Blinn,
+            Passes::default(),
+        );
+        let mut m = material(0.1, 0.5, 0.0, 10.0);
+        let plain = lit
+            .shade(&m.coefficients(), DVec3::ZERO, DVec3::Z, DVec3::Z * 4.0)
+            .x;
+        assert!((plain - 0.6).abs() < 1e-15);
+        lit.fog = Some((DVec3::splat(0.9), 0.25));
+        let fogged = lit
+            .shade(&m.coefficients(), DVec3::ZERO, DVec3::Z, DVec3::Z * 4.0)
+            .x;
+        let f = (-1.0f64).exp();
+        assert!((fogged - (f * 0.6 + (1.0 - f) * 0.9)).abs() < 1e-15);
+        // Glass's W at normal incidence is 4 %: the highlight (N = H) adds 0.04.
+        lit.fog = None;
+        m.fresnel = Medium::Glass;
+        m.ks = Rgb::grey(0.9);
+        let with_w = lit
+            .shade(&m.coefficients(), DVec3::ZERO, DVec3::Z, DVec3::Z * 4.0)
+            .x;
+        assert!((with_w - (0.6 + 0.04)).abs() < 1e-12, "{with_w}");
     }
 }

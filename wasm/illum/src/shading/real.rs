@@ -29,6 +29,7 @@ pub trait Real:
     /// difference; no in f64, where the references keep the correctly rounded `powf`.
     const FAST_WHOLE_POWERS: bool;
     fn sqrt(self) -> Self;
+    fn exp(self) -> Self;
     fn is_finite(self) -> bool;
 }
 
@@ -52,6 +53,9 @@ macro_rules! real {
             }
             fn sqrt(self) -> Self {
                 <$t>::sqrt(self)
+            }
+            fn exp(self) -> Self {
+                <$t>::exp(self)
             }
             fn is_finite(self) -> bool {
                 <$t>::is_finite(self)

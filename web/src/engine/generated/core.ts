@@ -13,11 +13,24 @@ export type Variant = { name: string, fields: Array<Field>, };
 
 export type Rgb = number | [number, number, number];
 
-export type Material = { ka: Rgb, kd: Rgb, ks: Rgb, ns: number, kr: Rgb, kt: Rgb, eta: number, };
+export type Material = { ka: Rgb, kd: Rgb, ks: Rgb, ns: number, kr: Rgb, kt: Rgb, eta: number, 
+/**
+ * A medium whose Fresnel reflectance `W(θ)` replaces `k_s` (slide "Fresnel Specular
+ * Reflection Coefficient"); `none` keeps the constant `k_s`.
+ */
+fresnel: Medium, };
 
 export type Specular = "blinn" | "phong";
 
-export type Light = { "type": "directional", direction: [number, number, number], intensity: Rgb, } | { "type": "point", position: [number, number, number], intensity: Rgb, };
+export type Light = { "type": "directional", direction: [number, number, number], intensity: Rgb, } | { "type": "point", position: [number, number, number], intensity: Rgb, attenuation: Attenuation, } | { "type": "spot", position: [number, number, number], direction: [number, number, number], intensity: Rgb, 
+/**
+ * Warn's exponent p: large for a tight beam.
+ */
+exponent: number, 
+/**
+ * Half-angle of the cone in degrees.
+ */
+cutoff_deg: number, attenuation: Attenuation, } | { "type": "area", corner: [number, number, number], u: [number, number, number], v: [number, number, number], intensity: Rgb, samples: number, sampling: Sampling, };
 
 export type Camera = { position: [number, number, number], look_at: [number, number, number], up: [number, number, number], fov_deg: number, near: number, };
 
@@ -233,9 +246,17 @@ ambient: Rgb,
 /**
  * The specular term of the model: `blinn` (N·H)^n_s or `phong` (V·R)^n_s.
  */
-specular: Specular, lights: Array<Light>, materials: { [key in string]: Material }, objects: Array<Object>, };
+specular: Specular, lights: Array<Light>, materials: { [key in string]: Material }, objects: Array<Object>, 
+/**
+ * Depth fog (an atmospheric effect of "Other Aspects"), none by default.
+ */
+fog: Fog | null, 
+/**
+ * How intensities above 1 are shown.
+ */
+tone: Tone, };
 
-export type Object = { "type": "sphere", center: [number, number, number], radius: number, material: string, tessellation: number, normals: Normals, } | { "type": "mesh", positions: Array<number>, indices: Array<number>, material: string, } | { "type": "teapot", tessellation: number, normals: Normals, material: string, } | { "type": "cylinder", base: [number, number, number], radius: number, height: number, tessellation: number, caps: boolean, normals: Normals, material: string, };
+export type Object = { "type": "sphere", center: [number, number, number], radius: number, material: string, tessellation: number, normals: Normals, } | { "type": "mesh", positions: Array<number>, indices: Array<number>, material: string, } | { "type": "teapot", tessellation: number, normals: Normals, material: string, } | { "type": "cylinder", base: [number, number, number], radius: number, height: number, tessellation: number, caps: boolean, normals: Normals, material: string, } | { "type": "plane", point: [number, number, number], normal: [number, number, number], size: number, tessellation: number, material: string, } | { "type": "box", min: [number, number, number], max: [number, number, number], material: string, } | { "type": "cone", base: [number, number, number], radius: number, height: number, tessellation: number, caps: boolean, material: string, };
 
 export type Normals = "surface" | "averaged";
 
