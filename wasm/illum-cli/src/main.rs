@@ -8,6 +8,7 @@ mod formfactor;
 mod fresnel;
 mod gouraud;
 mod intersect;
+mod memory;
 mod radiosity;
 mod render;
 mod report;
@@ -17,6 +18,9 @@ mod texmap;
 mod trace;
 
 use clap::{Parser, Subcommand};
+
+#[global_allocator]
+static ALLOCATOR: memory::ExitOnFailure = memory::ExitOnFailure;
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -67,14 +71,23 @@ pub struct Output {
     pub text: String,
 }
 
+/// The message as one short line for stderr: its first line, at most 300 characters (an
+/// error about a megabyte-long argument stays readable).
+fn one_line(msg: &str) -> String {
+    const MAX: usize = 300;
+    let first = msg.lines().next().unwrap_or("error");
+    if first.chars().count() <= MAX {
+        first.to_string()
+    } else {
+        format!("{}…", first.chars().take(MAX).collect::<String>())
+    }
+}
+
 fn main() -> ExitCode {
     // A panic is a bug, but the user still gets one line and status 2, not a backtrace.
     std::panic::set_hook(Box::new(|info| {
         let msg = illum::error::panic_message(info);
-        eprintln!(
-            "illum: internal error: {}",
-            msg.lines().next().unwrap_or("")
-        );
+        eprintln!("illum: internal error: {}", one_line(&msg));
     }));
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
@@ -94,7 +107,7 @@ fn main() -> ExitCode {
                     line = format!("{line} {next}");
                 }
             }
-            eprintln!("illum: {}", line.trim_start_matches("error: "));
+            eprintln!("illum: {}", one_line(line.trim_start_matches("error: ")));
             return ExitCode::from(2);
         }
     };
@@ -130,15 +143,24 @@ fn main() -> ExitCode {
     });
     match outcome {
         Ok(Ok(out)) => {
-            if json {
-                println!("{}", out.json);
+            use std::io::Write;
+            let mut stdout = std::io::stdout().lock();
+            let written = if json {
+                writeln!(stdout, "{}", out.json)
             } else {
-                print!("{}", out.text);
+                write!(stdout, "{}", out.text)
+            };
+            // A write that fails (a full disk, a closed pipe) is an error, never a success.
+            match written.and_then(|_| stdout.flush()) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("illum: could not write the output: {e}");
+                    ExitCode::from(2)
+                }
             }
-            ExitCode::SUCCESS
         }
         Ok(Err(msg)) => {
-            eprintln!("illum: {}", msg.lines().next().unwrap_or("error"));
+            eprintln!("illum: {}", one_line(&msg));
             ExitCode::from(2)
         }
         Err(_) => ExitCode::from(2),

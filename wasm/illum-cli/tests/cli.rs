@@ -285,3 +285,87 @@ fn out_is_checked_before_rendering_and_never_left_half_written() {
     ]);
     assert!(String::from_utf8_lossy(&r.stderr).contains("--shading: only the polygon scenes"));
 }
+
+/// Runs the CLI through a shell with a limit on its virtual memory.
+fn illum_limited(kib: u64, args: &[&str]) -> std::process::Output {
+    let quoted: Vec<String> = args.iter().map(|a| format!("'{a}'")).collect();
+    Command::new("sh")
+        .arg("-c")
+        .arg(format!(
+            "ulimit -v {kib}; exec '{}' {}",
+            env!("CARGO_BIN_EXE_illum"),
+            quoted.join(" ")
+        ))
+        .output()
+        .expect("run sh")
+}
+
+#[test]
+fn work_is_bounded_and_running_out_of_memory_is_one_line() {
+    // 256 × 256 samples per pixel at 512 × 512 would take minutes: refused before any work.
+    let t = std::time::Instant::now();
+    let r = illum(&[
+        "render",
+        "--scene",
+        "lambert-sphere",
+        "--params",
+        r#"{"samples":256}"#,
+        "--out",
+        "/tmp/illum-never.png",
+    ]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&r.stderr).contains("samples:"));
+    assert!(t.elapsed().as_secs_f64() < 5.0);
+    // Six 4096 × 4096 images do not fit in 1 GiB: exit 2 with one line, not an abort.
+    let dir = temp_dir("oom");
+    let out = dir.join("big.png");
+    let r = illum_limited(
+        1 << 20,
+        &[
+            "render",
+            "--scene",
+            "shading-compare",
+            "--width",
+            "4096",
+            "--height",
+            "4096",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+    );
+    assert_eq!(r.status.code(), Some(2), "{:?}", r.status);
+    let err = String::from_utf8(r.stderr).unwrap();
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(err.starts_with("illum: out of memory"), "{err}");
+    assert!(!out.exists());
+}
+
+#[test]
+fn messages_stay_short_and_failed_writes_fail() {
+    // As long as one argument may be (the kernel refuses more than 128 KiB per argument).
+    let huge = "9".repeat(100_000);
+    let r = illum(&[
+        "render",
+        "--scene",
+        "lambert-sphere",
+        "--width",
+        &huge,
+        "--out",
+        "/tmp/x.png",
+    ]);
+    assert_eq!(r.status.code(), Some(2));
+    assert!(r.stderr.len() < 400, "{} bytes", r.stderr.len());
+    let r = illum(&["render", "--scene", &huge, "--out", "/tmp/x.png"]);
+    assert!(r.stderr.len() < 400, "{} bytes", r.stderr.len());
+    // Output to a full disk is an error, not a success.
+    let full = std::fs::OpenOptions::new().write(true).open("/dev/full");
+    if let Ok(full) = full {
+        let r = Command::new(env!("CARGO_BIN_EXE_illum"))
+            .args(["catalog", "--json"])
+            .stdout(full)
+            .output()
+            .unwrap();
+        assert_eq!(r.status.code(), Some(2));
+        assert!(String::from_utf8_lossy(&r.stderr).contains("could not write"));
+    }
+}

@@ -29,8 +29,12 @@ pub const MAX_COORDINATE: f64 = 1e15;
 pub const MAX_INTENSITY: f64 = 1e12;
 /// Largest accepted screen side.
 pub const MAX_SIDE: u32 = 65_536;
-/// Largest accepted number of screen pixels (width · height).
-pub const MAX_PIXELS: u64 = 1 << 24;
+/// Largest accepted number of screen pixels (width · height): every covered pixel is part of the
+/// result (and of `illum gouraud`'s output), so the screen bounds the work and the output's size
+/// (about 30 MB of JSON at most).
+pub const MAX_PIXELS: u64 = 1 << 20;
+/// Largest screen a step trace is recorded for: the trace keeps every term of every pixel.
+pub const MAX_TRACE_PIXELS: u64 = 1 << 16;
 /// The unit roundoff of f64, `u = 2⁻⁵³`.
 pub const UNIT_ROUNDOFF: f64 = f64::EPSILON / 2.0;
 
@@ -279,6 +283,12 @@ pub fn rasterize(
     trace: bool,
 ) -> Result<Gouraud, Error> {
     validate(tri, width, height)?;
+    if trace && width as u64 * height as u64 > MAX_TRACE_PIXELS {
+        return Err(Error::param(
+            "width",
+            format!("width × height must be at most {MAX_TRACE_PIXELS} pixels for a step trace"),
+        ));
+    }
     let points = tri.map(|v| DVec2::new(v.x, v.y));
     let m = tri.iter().map(|v| v.i.abs()).fold(0.0, f64::max);
     let mut pixels = Vec::new();

@@ -23,6 +23,9 @@ pub const MAX_INTENSITY: f64 = 4.0;
 pub const MAX_SAMPLES_PER_AXIS: u32 = 256;
 /// The sphere's radius as a fraction of the smaller image side.
 pub const RADIUS_FRACTION: f64 = 0.45;
+/// Largest accepted number of samples in one render (pixels × samples per pixel): the work of a
+/// request is bounded, not only its size (512 × 512 pixels at 16 × 16 samples each).
+pub const MAX_SAMPLES_PER_RENDER: u64 = 1 << 26;
 
 /// The widget's state: every field has a default, so `{}` is a valid parameter object.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ts_rs::TS)]
@@ -190,6 +193,19 @@ pub fn render(
     crate::spec::validate(p)?;
     check_size(width, height)?;
     rows.check(height)?;
+    let work = width as u64 * rows.len() as u64 * (p.samples as u64).pow(2);
+    if work > MAX_SAMPLES_PER_RENDER {
+        return Err(Error::param(
+            "samples",
+            format!(
+                "{n}×{n} samples per pixel on {width}×{} pixels are {} samples, more than the {} one render may take",
+                rows.len(),
+                crate::error::fmt_num(work as f64),
+                crate::error::fmt_num(MAX_SAMPLES_PER_RENDER as f64),
+                n = p.samples
+            ),
+        ));
+    }
     let scene = p.scene();
     let plan = plan(&scene);
     let lighting = plan.lighting::<DVec3>(&scene);
