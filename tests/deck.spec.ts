@@ -18,7 +18,7 @@ test('walk every slide with the keyboard, forward and back', async ({ page, prob
     await atSlide(page, s.n);
     await expect(slide).toHaveAttribute('data-title', s.title);
     await expect(slide.locator('h1')).toBeVisible();
-    await expect(counter).toHaveText(`${s.n} / 132`);
+    await expect(counter).toHaveText(`${i + 1} / 133`);
     await expect(section).toHaveText(s.section);
     await expect(slide.locator('.math-error')).toHaveCount(0);
     if (i < slides.length - 1) await page.keyboard.press(keys[i % keys.length]);

@@ -21,7 +21,8 @@ async function compareInBrowser(page: import('@playwright/test').Page, scene: st
       const r = await engine.render('round-trip', scene, {}, w, h, { bands: 1 });
       const out = [];
       for (let i = 0; i < pngs.length; i++) {
-        const blob = await (await fetch(`data:image/png;base64,${pngs[i]}`)).blob();
+        // Decoded by hand: the site's Content-Security-Policy allows no fetch of data: URLs.
+        const blob = new Blob([Uint8Array.from(atob(pngs[i]), (c) => c.charCodeAt(0))], { type: 'image/png' });
         const bmp = await createImageBitmap(blob, { premultiplyAlpha: 'none', colorSpaceConversion: 'none' });
         const c = new OffscreenCanvas(bmp.width, bmp.height);
         const g = c.getContext('2d')!;

@@ -8,6 +8,8 @@ for (const s of slides.filter((s) => s.widgets.length > 0)) {
     await page.goto(`./#/${s.n}`);
     await atSlide(page, s.n);
     for (const id of s.widgets) {
+      // Several widgets on a slide sit behind tabs.
+      if (s.widgets.length > 1) await page.locator(`[data-tab="${id}"]`).click();
       const root = page.locator(`[data-widget="${id}"]`);
       await expect(root).toHaveAttribute('data-ready', 'true');
       const ms = Number(await root.getAttribute('data-frame-ms'));

@@ -10,6 +10,9 @@ export interface Slide {
   widgets: string[];
   /** Markdown body with $…$ / $$…$$ math. */
   body: string;
+  /** The lecturer's notes (the part of the file after a `## Notes` line), shown in the
+   * presenter view only. */
+  notes: string;
   file: string;
 }
 
@@ -43,13 +46,15 @@ export function parseSlide(file: string, text: string): Slide {
     if (kv) meta[kv[1]] = parseScalar(kv[2]);
   }
   if (typeof meta.n !== 'number') throw new Error(`${file}: front matter needs n`);
+  const [body, notes = ''] = m[2].split(/^## Notes[ \t]*\r?$/m);
   return {
     n: meta.n,
     number: typeof meta.number === 'number' ? meta.number : undefined,
     title: String(meta.title ?? ''),
     section: String(meta.section ?? ''),
     widgets: Array.isArray(meta.widgets) ? meta.widgets.map(String) : [],
-    body: m[2],
+    body,
+    notes: notes.trim(),
     file,
   };
 }

@@ -17,15 +17,17 @@ export function parseHash(hash: string): Location | { error: string } {
   if (hash === '' || hash === '#' || hash === '#/') return { n: 0, widgets: {} };
   const m = /^#\/(\d{1,6})(?:\?(.*))?$/.exec(hash);
   if (!m) return { error: `Could not read the link "${hash.slice(0, 60)}"; showing the title slide.` };
-  const widgets: Record<string, unknown> = {};
+  const entries: [string, unknown][] = [];
   const params = new URLSearchParams(m[2] ?? '');
   for (const [id, text] of params) {
     try {
-      widgets[id] = JSON.parse(text);
+      entries.push([id, JSON.parse(text)]);
     } catch {
       // Not JSON: the widget receives the raw text, rejects it with a message and uses defaults.
-      widgets[id] = text;
+      entries.push([id, text]);
     }
   }
-  return { n: Number(m[1]), widgets };
+  // fromEntries makes every key an own property, `__proto__` included (an assignment would
+  // set the object's prototype instead).
+  return { n: Number(m[1]), widgets: Object.fromEntries(entries) };
 }

@@ -254,6 +254,13 @@ export class Engine {
     this.pump();
   }
 
+  /** Test hook: stops worker `index` as if it had died mid-request (its job fails, the worker
+   * starts afresh on the next request). */
+  kill(index: number) {
+    const slot = this.slots[index];
+    if (slot?.worker) this.crash(slot, 'the engine was stopped');
+  }
+
   private restart(slot: Slot, message: string) {
     slot.worker?.terminate();
     slot.worker = null;

@@ -22,6 +22,23 @@ fresnel: Medium, };
 
 export type Specular = "blinn" | "phong";
 
+export type Medium = "none" | "glass" | "water" | "diamond" | "gold" | "silver" | "aluminium" | "copper";
+
+export type ShadeWork = { 
+/**
+ * Light samples evaluated (one per light, n² per area light).
+ */
+light_samples: number, 
+/**
+ * Shadow feelers asked for.
+ */
+shadow_feelers: number, 
+/**
+ * Area-light samples whose feeler was left out because the whole light was known to be
+ * visible or hidden.
+ */
+feelers_saved: number, };
+
 export type Light = { "type": "directional", direction: [number, number, number], intensity: Rgb, } | { "type": "point", position: [number, number, number], intensity: Rgb, attenuation: Attenuation, } | { "type": "spot", position: [number, number, number], direction: [number, number, number], intensity: Rgb, 
 /**
  * Warn's exponent p: large for a tight beam.
@@ -31,6 +48,10 @@ exponent: number,
  * Half-angle of the cone in degrees.
  */
 cutoff_deg: number, attenuation: Attenuation, } | { "type": "area", corner: [number, number, number], u: [number, number, number], v: [number, number, number], intensity: Rgb, samples: number, sampling: Sampling, };
+
+export type Attenuation = [number, number, number];
+
+export type Sampling = "stratified" | "random" | "regular";
 
 export type Camera = { position: [number, number, number], look_at: [number, number, number], up: [number, number, number], fov_deg: number, near: number, };
 
@@ -260,6 +281,8 @@ export type Object = { "type": "sphere", center: [number, number, number], radiu
 
 export type Normals = "surface" | "averaged";
 
+export type Fog = { colour: Rgb, density: number, };
+
 export type MeshKind = "teapot" | "sphere" | "cylinder";
 
 export type Framing = "square" | "wide";
@@ -330,6 +353,8 @@ diffuse_evaluations: number, };
 export type LambertStats = { width: number, height: number, samples_per_pixel: number, work: LambertWork, skipped: Array<Skipped>, };
 
 export type Rows = { begin: number, end: number, };
+
+export type Tone = "clamp" | "reinhard";
 
 export type Point = { setting: number, 
 /**
