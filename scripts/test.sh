@@ -21,5 +21,8 @@ step "tsc --noEmit"
 npx tsc --noEmit -p .
 step "vite build"
 npx vite build --logLevel warn
+step "single-file build"
+npx vite build --config vite.single.config.ts --logLevel warn
+node scripts/single-csp.mjs dist-single/index.html
 step "playwright"
 npx playwright test

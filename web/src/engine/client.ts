@@ -9,6 +9,7 @@
 import listing from './generated/catalog.json';
 import type { Curve, Listing } from './generated/core';
 import { mergeStats, splitRows } from './bands';
+import { spawnWorker } from './spawn';
 import type { Image, Reply, RenderReply, Request, RequestMessage, ResponseMessage, Sanitized } from './protocol';
 
 /** Rejection reason of a request that a newer one on the same channel replaced. */
@@ -193,7 +194,7 @@ export class Engine {
 
   private ensureWorker(slot: Slot): Worker {
     if (slot.worker) return slot.worker;
-    const w = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' });
+    const w = spawnWorker();
     w.onmessage = (ev: MessageEvent<ResponseMessage>) => this.onResponse(slot, ev.data);
     w.onerror = (ev) => {
       ev.preventDefault();

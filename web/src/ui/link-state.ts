@@ -11,7 +11,7 @@ const isFiniteNumber = (v: unknown): v is number => typeof v === 'number' && Num
 
 /** A value as a message shows it: strings bare, the rest as compact JSON. */
 function shown(v: unknown): string {
-  return typeof v === 'string' ? v : JSON.stringify(v).replace(/,/g, ', ');
+  return typeof v === 'string' ? v : (JSON.stringify(v) ?? String(v)).replace(/,/g, ', ');
 }
 
 /** `problem` with the default the widget keeps instead. */
@@ -26,7 +26,9 @@ export function withDefaultAt(problem: string, values: unknown): string {
   const colon = problem.indexOf(': ');
   if (colon < 0) return problem;
   let v: unknown = values;
-  for (const k of problem.slice(0, colon).split('[')[0].split('.')) v = v !== null && typeof v === 'object' ? (v as Record<string, unknown>)[k] : undefined;
+  // Own fields only: a link may name `constructor` or `__proto__`, which every object inherits.
+  for (const k of problem.slice(0, colon).split('[')[0].split('.'))
+    v = v !== null && typeof v === 'object' && Object.hasOwn(v, k) ? (v as Record<string, unknown>)[k] : undefined;
   return withDefault(problem, v);
 }
 
@@ -48,7 +50,7 @@ export class LinkState {
   /** Hands the field to `set` when it is present and passes `ok`; otherwise records
    * "`key` must be `rule`". An absent field is no problem. */
   read<T>(key: string, ok: (v: unknown) => v is T, set: (v: T) => void, rule: string) {
-    if (!(key in this.fields)) return;
+    if (!Object.hasOwn(this.fields, key)) return;
     const v = this.fields[key];
     if (ok(v)) set(v);
     else this.problems.push(withDefault(`${key} must be ${rule}`, this.defaults[key]));
@@ -56,7 +58,7 @@ export class LinkState {
 
   /** Hands a present field to `set` unchecked: the core checks it (see `restoreLink`). */
   raw(key: string, set: (v: unknown) => void) {
-    if (key in this.fields) set(this.fields[key]);
+    if (Object.hasOwn(this.fields, key)) set(this.fields[key]);
   }
 
   number(key: string, lo: number, hi: number, set: (v: number) => void) {
