@@ -6,6 +6,7 @@ import { renderMarkdown } from './markdown';
 import { buildOverview, inlineMarkdown } from './overview';
 import type { Slide } from './slides';
 import { recall, remember } from './store';
+import { fitToScreen } from './fit';
 import { onSwipe } from './swipe';
 import { Sync } from './sync';
 import { nextTheme } from './theme';
@@ -98,6 +99,7 @@ export class Deck {
     document.addEventListener('keydown', (ev) => this.onKey(ev));
     window.addEventListener('hashchange', () => this.fromUrl());
     onSwipe(this.els.slide, (by) => this.go(this.index + by));
+    fitToScreen(this.app.querySelector<HTMLElement>('.stage')!, [this.els.slide, this.els.widgets]);
     this.sync = new Sync(
       (n) => {
         const idx = this.byN.get(n);
