@@ -244,10 +244,13 @@ test.describe('phong-normals', () => {
     const img = `${PN} canvas[data-role=image]`;
     const tips = await json<[number, number][]>(page, img, 'data-tips');
     const box = (await page.locator(img).boundingBox())!;
+    // The deck may scale the slide (CSS zoom): data-tips are in the canvas's own pixels.
+    const z = box.width / (await page.locator(img).evaluate((el) => (el as HTMLElement).offsetWidth));
+    const tip = [tips[1][0] * z, tips[1][1] * z];
     const n0 = (await json(page, PN, 'data-state')).normals[1];
-    await page.mouse.move(box.x + tips[1][0], box.y + tips[1][1]);
+    await page.mouse.move(box.x + tip[0], box.y + tip[1]);
     await page.mouse.down();
-    for (let i = 1; i <= 6; i++) await page.mouse.move(box.x + tips[1][0] - 4 * i, box.y + tips[1][1] + 3 * i);
+    for (let i = 1; i <= 6; i++) await page.mouse.move(box.x + tip[0] - 4 * i, box.y + tip[1] + 3 * i);
     await page.mouse.up();
     await expect.poll(async () => (await json(page, PN, 'data-state')).normals[1]).not.toEqual(n0);
     await expect(root.locator('input[data-param=tilt2]')).not.toHaveValue(String(n0[0]));

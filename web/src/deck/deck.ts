@@ -55,6 +55,7 @@ export class Deck {
   private els!: Record<'slide' | 'widgets' | 'counter' | 'section' | 'notice' | 'announce', HTMLElement>;
   private readonly byN = new Map<number, number>();
   private urlTimer = 0;
+  private pendingUrl = -1;
   private sync: Sync | null = null;
   /** Set while a slide change that came from the other window is applied (not sent back). */
   private remote = false;
@@ -98,6 +99,7 @@ export class Deck {
     });
     document.addEventListener('keydown', (ev) => this.onKey(ev));
     window.addEventListener('hashchange', () => this.fromUrl());
+    window.addEventListener('pagehide', () => this.flushUrl());
     onSwipe(this.els.slide, (by) => this.go(this.index + by));
     fitToScreen(this.app.querySelector<HTMLElement>('.stage')!, [this.els.slide, this.els.widgets]);
     this.sync = new Sync(
@@ -218,6 +220,7 @@ export class Deck {
   private show(idx: number) {
     window.clearTimeout(this.urlTimer);
     this.urlTimer = 0;
+    this.pendingUrl = -1;
     this.index = idx;
     const s = this.slides[idx];
     this.app.dataset.slide = String(s.n);
@@ -279,13 +282,22 @@ export class Deck {
     this.widgetState[id] = state;
     remember(n, id, state);
     if (this.urlTimer) return;
-    this.urlTimer = window.setTimeout(() => {
-      this.urlTimer = 0;
-      // A key may already have moved the URL to another slide whose hashchange is not handled
-      // yet: writing this slide's state now would undo the move.
-      const now = parseHash(location.hash);
-      if (this.slides[this.index].n !== n || ('error' in now ? n !== 0 : now.n !== n)) return;
-      history.replaceState(history.state, '', formatHash({ n, widgets: this.widgetState }));
-    }, 200);
+    this.pendingUrl = n;
+    this.urlTimer = window.setTimeout(() => this.flushUrl(), 200);
+  }
+
+  /** Writes the coalesced widget state into the URL now (also when the page is left, so a reload
+   * right after a change still finds it). */
+  private flushUrl() {
+    window.clearTimeout(this.urlTimer);
+    this.urlTimer = 0;
+    const n = this.pendingUrl;
+    this.pendingUrl = -1;
+    if (n < 0) return;
+    // A key may already have moved the URL to another slide whose hashchange is not handled
+    // yet: writing this slide's state now would undo the move.
+    const now = parseHash(location.hash);
+    if (this.slides[this.index].n !== n || ('error' in now ? n !== 0 : now.n !== n)) return;
+    history.replaceState(history.state, '', formatHash({ n, widgets: this.widgetState }));
   }
 }

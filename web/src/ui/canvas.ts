@@ -31,6 +31,15 @@ export function pointerFraction(el: Element, ev: { clientX: number; clientY: num
   return { fx: (ev.clientX - r.left) / r.width, fy: (ev.clientY - r.top) / r.height };
 }
 
+/** The pointer's position over `el` in the element's own CSS pixels (y down). The deck may
+ * scale a slide with CSS zoom, so client coordinates are divided by that scale. */
+export function pointerLocal(el: HTMLElement, ev: { clientX: number; clientY: number }): { x: number; y: number } {
+  const r = el.getBoundingClientRect();
+  const sx = el.offsetWidth > 0 && r.width > 0 ? el.offsetWidth / r.width : 1;
+  const sy = el.offsetHeight > 0 && r.height > 0 ? el.offsetHeight / r.height : 1;
+  return { x: (ev.clientX - r.left) * sx, y: (ev.clientY - r.top) * sy };
+}
+
 /** Calls `onDrag` while the pointer is pressed on `el` and moves, and `onEnd` on release;
  * returns the detacher. Pointer events, so mouse, pen and touch all drag. */
 export function onDrag(el: HTMLElement, onDrag: (ev: PointerEvent) => void, onEnd: () => void = () => {}): () => void {

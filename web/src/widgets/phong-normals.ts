@@ -6,7 +6,7 @@
 
 import * as catalog from '../engine/catalog';
 import type { NormalScanline, NormalsRequest } from '../engine/generated/core';
-import { onDrag } from '../ui/canvas';
+import { onDrag, pointerLocal } from '../ui/canvas';
 import { offered, slider } from '../ui/controls';
 import { Kit } from '../ui/kit';
 import { startFromLink, type CoreParams, type LinkState } from '../ui/link-state';
@@ -148,9 +148,9 @@ export const mount: MountFn = (root, ctx) => {
 
   // Pointer: near a normal's tip drags it; elsewhere on the screen view picks the scanline.
   function toGrid(ev: PointerEvent) {
-    const rect = screen.getBoundingClientRect();
-    const { cell, ox, oy } = fit(rect, SCREEN.w, SCREEN.h, SCREEN.margin);
-    return { x: (ev.clientX - rect.left - ox) / cell, y: (ev.clientY - rect.top - oy) / cell, cell };
+    const { cell, ox, oy } = fit({ width: screen.clientWidth, height: screen.clientHeight }, SCREEN.w, SCREEN.h, SCREEN.margin);
+    const p = pointerLocal(screen, ev);
+    return { x: (p.x - ox) / cell, y: (p.y - oy) / cell, cell };
   }
   let dragging: number | null = null;
   function setNormalFrom(k: number, x: number, y: number) {
@@ -196,7 +196,7 @@ export const mount: MountFn = (root, ctx) => {
   side.addEventListener('pointermove', (ev) => {
     const r = rows.find((s) => s.row === state.row);
     if (!r || r.pixels.length === 0) return;
-    const nearest = pixelAt(r, ev.clientX - side.getBoundingClientRect().left, side.clientWidth);
+    const nearest = pixelAt(r, pointerLocal(side, ev).x, side.clientWidth);
     if (nearest.x !== hoverX) {
       hoverX = nearest.x;
       draw();
