@@ -56,17 +56,17 @@ test('deep links survive reload and back/forward', async ({ page, problems }) =>
 
 test('a malformed link shows a message and the deck keeps working', async ({ page, problems }) => {
   await page.goto('./#/999');
-  await expect(page.locator('[data-role=notice]')).toContainText('no slide 999');
+  await expect(page.locator('.notice[data-role=notice]')).toContainText('no slide 999');
   await page.goto('./#/10?lambert-sphere=%7B');
   await expect(page.locator('.widget-notice')).toContainText('Ignored part of the link');
   await expect(page.locator('[data-widget=lambert-sphere]')).toHaveAttribute('data-ready', 'true');
   await page.goto('./#/not-a-slide');
-  await expect(page.locator('[data-role=notice]')).toContainText('Could not read the link');
+  await expect(page.locator('.notice[data-role=notice]')).toContainText('Could not read the link');
   await page.goto('./#/abc');
   await atSlide(page, 0);
   await page.keyboard.press('ArrowRight');
   await atSlide(page, 1);
-  await expect(page.locator('[data-role=notice]')).toBeHidden();
+  await expect(page.locator('.notice[data-role=notice]')).toBeHidden();
   expect(problems.list).toEqual([]);
 });
 

@@ -132,7 +132,7 @@ test('hostile links give a message and the defaults, never an exception, and unk
   expect(await page.evaluate(() => ({} as Record<string, unknown>).polluted)).toBeUndefined();
   // An unknown link parameter is named and never written back into the URL.
   await page.goto(`./#/10?nonsense=${encodeURIComponent('{"big":"' + 'y'.repeat(200_000) + '"}')}&lambert-sphere=${encodeURIComponent('{"kd":0.5}')}`);
-  await expect(page.locator('[data-role=notice]')).toContainText("'nonsense'");
+  await expect(page.locator('.notice[data-role=notice]')).toContainText("'nonsense'");
   await expect(page.locator(W)).toHaveAttribute('data-ready', 'true');
   expect((await state(page)).kd).toBe(0.5);
   await page.locator(`${W} input[data-param=ka]`).fill('0.2');

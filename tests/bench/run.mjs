@@ -7,6 +7,7 @@ import { chromium } from '@playwright/test';
 import { spawn } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { memoryStress } from './memory.mjs';
 
 const FRAMES = Number(process.env.BENCH_FRAMES ?? 120);
 const JSON_OUT = process.argv.includes('--json');
@@ -196,6 +197,21 @@ try {
   }, { frames: Math.max(20, FRAMES / 4) });
   figures.shading_compare_teapot_256 = summary(compare);
   say(`shading-compare teapot 256×256 (exact + 3 methods, 6 images): ${fmt(figures.shading_compare_teapot_256)} requests`);
+
+  // Memory: 10,000 random parameter changes across the widgets of a slide; the JS heap after a
+  // collection and the workers' wasm memory, after a warm-up and at the end.
+  figures.memory = {};
+  for (const n of (process.env.BENCH_MEMORY_SLIDES ?? '10,28').split(',').map(Number)) {
+    const p = await openPage(`#/${n}`);
+    const m = await memoryStress(p, { count: Number(process.env.BENCH_MEMORY_CHANGES ?? 10_000) });
+    await p.close();
+    figures.memory[`slide_${n}`] = m;
+    const mb = (b) => (b / 1048576).toFixed(2);
+    say(
+      `memory, slide #/${n}, ${m.changes} random changes: JS heap ${mb(m.js_heap_bytes_before)} → ${mb(m.js_heap_bytes_after)} MiB ` +
+        `(${m.js_heap_growth_pct >= 0 ? '+' : ''}${m.js_heap_growth_pct}%), wasm ${mb(m.wasm_bytes_before)} → ${mb(m.wasm_bytes_after)} MiB (+${m.wasm_growth_pct}%)`,
+    );
+  }
 } finally {
   await browser.close();
   server.kill();

@@ -1,9 +1,11 @@
 // The widgets of one slide: each mounted into its own root (the element tests and links address
 // by `data-widget`), behind tabs when a slide has several, and replaced by a state that arrives
 // from elsewhere (the other window of a presentation) without a blank frame: the new instance
-// renders hidden beside the old one and takes its place once it is ready.
+// renders hidden beside the old one and takes its place once it is ready. A widget that cannot
+// be seen (scrolled off screen, behind another tab, in a hidden browser tab) holds its requests
+// until it can, once it has shown its first frame.
 
-import { engine } from '../engine/client';
+import { engine, gated, type Gate } from '../engine/client';
 import { registry, type WidgetInstance } from '../ui/registry';
 
 export interface HostOptions {
@@ -24,6 +26,18 @@ interface Slot {
 export class WidgetHost {
   private slots: Slot[] = [];
   private destroyed = false;
+  /** Slot panels near the viewport. */
+  private onScreen = new Set<HTMLElement>();
+  /** One per widget gate: lets its held requests re-check whether they may go on. */
+  private wakers = new Set<() => void>();
+  private readonly seen = new IntersectionObserver(
+    (entries) => {
+      for (const e of entries) (e.isIntersecting ? this.onScreen.add(e.target as HTMLElement) : this.onScreen.delete(e.target as HTMLElement));
+      this.visibilityChanged();
+    },
+    { rootMargin: '64px' },
+  );
+  private readonly onVisibility = () => this.visibilityChanged();
 
   constructor(
     private readonly container: HTMLElement,
@@ -31,6 +45,7 @@ export class WidgetHost {
     private readonly opts: HostOptions,
   ) {
     container.innerHTML = '';
+    document.addEventListener('visibilitychange', this.onVisibility);
     if (ids.length > 1) container.append(this.tabs(ids));
     ids.forEach((id, k) => {
       const el = document.createElement('div');
@@ -47,7 +62,8 @@ export class WidgetHost {
       container.append(el);
       const slot: Slot = { id, el, root, instance: null, pending: null };
       this.slots.push(slot);
-      this.mount(root, id, opts.initialState(id), (i) => (slot.instance = i));
+      this.seen.observe(el);
+      this.mount(slot, root, id, opts.initialState(id), (i) => (slot.instance = i));
     });
   }
 
@@ -85,9 +101,44 @@ export class WidgetHost {
   select(k: number) {
     this.slots.forEach((s, i) => (s.el.hidden = i !== k));
     this.container.querySelectorAll<HTMLElement>('[role=tab]').forEach((b, i) => b.setAttribute('aria-selected', String(i === k)));
+    this.visibilityChanged();
   }
 
-  private mount(root: HTMLElement, id: string, state: unknown, done: (i: WidgetInstance) => void) {
+  private canSee(slot: Slot): boolean {
+    return !document.hidden && !slot.el.hidden && this.onScreen.has(slot.el);
+  }
+
+  /** Marks each widget seen or not and lets the held requests of those now seen go on. */
+  private visibilityChanged() {
+    for (const s of this.slots) s.root.dataset.visible = String(this.canSee(s));
+    for (const w of this.wakers) w();
+  }
+
+  /** The gate of a widget in `slot` with root `root`: open before its first frame (so every
+   * widget gets ready, also a pending one), then only while it can be seen. Of the requests held
+   * on one channel only the newest waits; an older one is let go (and dropped by the engine). */
+  private gate(slot: Slot, root: HTMLElement): Gate {
+    const held = new Map<string, (why: 'wake' | 'newer') => void>();
+    this.wakers.add(() => {
+      for (const r of held.values()) r('wake');
+      held.clear();
+    });
+    const closed = () => !this.destroyed && root.dataset.ready === 'true' && !this.canSee(slot);
+    return (channel) => (closed() ? wait(channel) : undefined);
+    async function wait(channel: string) {
+      while (closed()) {
+        root.dataset.held = 'true';
+        const why = await new Promise<'wake' | 'newer'>((r) => {
+          held.get(channel)?.('newer');
+          held.set(channel, r);
+        });
+        if (why === 'newer') return;
+      }
+      if (held.size === 0) delete root.dataset.held;
+    }
+  }
+
+  private mount(slot: Slot, root: HTMLElement, id: string, state: unknown, done: (i: WidgetInstance) => void) {
     const load = registry[id];
     if (!load) {
       root.textContent = `Unknown widget '${id}'.`;
@@ -96,7 +147,8 @@ export class WidgetHost {
     load()
       .then((mod) => {
         if (this.destroyed || !root.isConnected) return;
-        done(mod.mount(root, { engine, initialState: state, onStateChange: (s) => this.opts.onStateChange(id, s) }));
+        const view = gated(engine, this.gate(slot, root));
+        done(mod.mount(root, { engine: view, initialState: state, onStateChange: (s) => this.opts.onStateChange(id, s) }));
       })
       .catch((e) => {
         root.textContent = `The widget could not load: ${e instanceof Error ? e.message : e}`;
@@ -129,7 +181,7 @@ export class WidgetHost {
     });
     watch.observe(root, { attributes: true, attributeFilter: ['data-ready'] });
     slot.pending = { root, instance: null, watch };
-    this.mount(root, id, state, (i) => {
+    this.mount(slot, root, id, state, (i) => {
       if (slot.pending?.root === root) slot.pending.instance = i;
       else i.destroy();
     });
@@ -145,6 +197,10 @@ export class WidgetHost {
 
   destroy() {
     this.destroyed = true;
+    this.seen.disconnect();
+    document.removeEventListener('visibilitychange', this.onVisibility);
+    // Held requests of the widgets being destroyed stay held: nothing waits for them.
+    this.wakers.clear();
     for (const s of this.slots) {
       this.dropPending(s);
       s.instance?.destroy();

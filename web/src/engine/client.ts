@@ -20,6 +20,21 @@ export class Dropped extends Error {
   }
 }
 
+/** Rejection reason of a request cancelled by the user (a kind of drop: nothing to show). */
+export class Cancelled extends Dropped {
+  constructor() {
+    super();
+    this.message = 'cancelled';
+    this.name = 'Cancelled';
+  }
+}
+
+/** Whether a request on `channel` may go on: nothing when it may at once, else a promise that
+ * settles when it may (a widget's view of the engine waits while the widget is hidden). A gate
+ * lets a newer request on the same channel release an older one, which then is dropped: no more
+ * than one request per channel waits. */
+export type Gate = (channel: string) => Promise<void> | void;
+
 export const catalog = listing as unknown as Listing;
 
 interface Job {
@@ -37,6 +52,8 @@ interface Slot {
   worker: Worker | null;
   job: Job | null;
   nextId: number;
+  /** The worker's wasm memory in bytes, as of its last answer (0 before one). */
+  wasmBytes: number;
 }
 
 export interface EngineStats {
@@ -45,6 +62,8 @@ export interface EngineStats {
   /** Jobs dropped before they reached a worker, or whose replies came too late. */
   dropped: number;
   restarts: number;
+  /** Requests cancelled by the user (a running one stops its worker). */
+  cancelled: number;
 }
 
 /** A rendered frame: every image of it (assembled from the bands), the merged stats. */
@@ -64,6 +83,8 @@ export interface RenderOptions {
   /** Bands to split into: 'auto' (one per worker for large frames of scenes that support it). */
   bands?: number | 'auto';
   onProgress?: (done: number, total: number) => void;
+  /** Awaited before the bands are queued. */
+  gate?: Gate;
 }
 
 /** Frames smaller than this many pixels are not worth splitting. */
@@ -74,7 +95,7 @@ const BANDS_PER_WORKER = 2;
 
 export class Engine {
   readonly size: number;
-  readonly stats: EngineStats = { sent: 0, dropped: 0, restarts: 0 };
+  readonly stats: EngineStats = { sent: 0, dropped: 0, restarts: 0, cancelled: 0 };
   private slots: Slot[];
   private queue: Job[] = [];
   private generations = new Map<string, number>();
@@ -83,7 +104,7 @@ export class Engine {
 
   constructor(size = Math.max(1, Math.min(8, navigator.hardwareConcurrency || 2))) {
     this.size = size;
-    this.slots = Array.from({ length: size }, (_, index) => ({ index, worker: null, job: null, nextId: 1 }));
+    this.slots = Array.from({ length: size }, (_, index) => ({ index, worker: null, job: null, nextId: 1, wasmBytes: 0 }));
   }
 
   /** Tells `listener` whenever a worker crashed and was restarted; returns the unsubscriber. */
@@ -123,8 +144,45 @@ export class Engine {
   }
 
   /** A single request on `channel` (latest wins). */
-  request(channel: string, request: Request): Promise<Reply> {
-    return this.submit(channel, this.begin(channel), request);
+  async request(channel: string, request: Request, gate?: Gate): Promise<Reply> {
+    const generation = this.begin(channel);
+    const held = this.hold(channel, generation, gate);
+    if (held) await held;
+    return this.submit(channel, generation, request);
+  }
+
+  /** Nothing when a request of `generation` on `channel` may go on at once (so that it is queued
+   * in the same task), else a promise that waits for `gate` and is rejected with Dropped when a
+   * newer request replaced this one meanwhile. */
+  private hold(channel: string, generation: number, gate?: Gate): Promise<void> | null {
+    const wait = gate?.(channel);
+    if (!wait) return null;
+    return wait.then(() => {
+      if (this.generations.get(channel) !== generation) {
+        this.stats.dropped += 1;
+        throw new Dropped();
+      }
+    });
+  }
+
+  /** Cancels what runs on `channel`: queued jobs are dropped, a worker running one of its jobs
+   * is stopped and starts afresh on demand (its sessions are lost, nothing else). */
+  cancel(channel: string) {
+    const g = (this.generations.get(channel) ?? 0) + 1;
+    this.generations.set(channel, g);
+    this.dropQueued((j) => j.channel === channel, () => new Cancelled());
+    for (const slot of this.slots) {
+      const job = slot.job;
+      if (!job || job.channel !== channel) continue;
+      slot.job = null;
+      slot.worker?.terminate();
+      slot.worker = null;
+      slot.wasmBytes = 0;
+      for (const [key, index] of this.pinned) if (index === slot.index) this.pinned.delete(key);
+      this.stats.cancelled += 1;
+      job.reject(new Cancelled());
+    }
+    this.pump();
   }
 
   async render(
@@ -136,11 +194,14 @@ export class Engine {
     options: RenderOptions = {},
   ): Promise<RenderResult> {
     const generation = this.begin(channel);
+    const held = this.hold(channel, generation, options.gate);
+    if (held) await held;
     const entry = catalog.scenes.find((s) => s.name === scene);
     const want = options.bands ?? 'auto';
     const count = !entry?.bands ? 1 : want === 'auto' ? (width * height >= SPLIT_PIXELS ? this.size * BANDS_PER_WORKER : 1) : want;
     const bands = splitRows(height, count);
     let done = 0;
+    options.onProgress?.(0, bands.length);
     const replies = await Promise.all(
       bands.map((rows) =>
         this.submit(channel, generation, { kind: 'render', scene, params, width, height, rows: bands.length > 1 ? rows : undefined }).then((r) => {
@@ -166,17 +227,19 @@ export class Engine {
     };
   }
 
-  async trace<T = unknown>(channel: string, name: string, params: unknown): Promise<T> {
-    const r = await this.request(channel, { kind: 'trace', name, params });
+  async trace<T = unknown>(channel: string, name: string, params: unknown, gate?: Gate): Promise<T> {
+    const r = await this.request(channel, { kind: 'trace', name, params }, gate);
     if (r.kind !== 'trace') throw new Error('engine: unexpected reply');
     return r.data as T;
   }
 
   /** Runs an experiment step by step on one worker (its run lives in that worker's session);
    * `onStep` sees the curve grow. A newer experiment on the channel stops it between steps. */
-  async experiment(channel: string, name: string, params: unknown, onStep?: (c: Curve) => void): Promise<Curve> {
+  async experiment(channel: string, name: string, params: unknown, onStep?: (c: Curve) => void, gate?: Gate): Promise<Curve> {
     const generation = this.begin(channel);
     for (;;) {
+      const held = this.hold(channel, generation, gate);
+      if (held) await held;
       const r = await this.submit(channel, generation, { kind: 'experiment-step', name, params }, channel);
       if (r.kind !== 'experiment-step') throw new Error('engine: unexpected reply');
       onStep?.(r.step.curve);
@@ -223,6 +286,7 @@ export class Engine {
 
   private onResponse(slot: Slot, msg: ResponseMessage) {
     if ('ready' in msg) return;
+    if (msg.wasmBytes !== undefined) slot.wasmBytes = msg.wasmBytes;
     const job = slot.job;
     slot.job = null;
     if (job) {
@@ -255,6 +319,11 @@ export class Engine {
     this.pump();
   }
 
+  /** The wasm memory of each worker in bytes, as of its last answer. */
+  wasmMemory(): number[] {
+    return this.slots.map((s) => s.wasmBytes);
+  }
+
   /** Test hook: stops worker `index` as if it had died mid-request (its job fails, the worker
    * starts afresh on the next request). */
   kill(index: number) {
@@ -265,10 +334,44 @@ export class Engine {
   private restart(slot: Slot, message: string) {
     slot.worker?.terminate();
     slot.worker = null;
+    slot.wasmBytes = 0;
     for (const [key, index] of this.pinned) if (index === slot.index) this.pinned.delete(key);
     this.stats.restarts += 1;
     for (const l of this.crashListeners) l(message);
   }
+}
+
+/** What a widget sees of the engine. */
+export interface EngineApi {
+  readonly size: number;
+  readonly stats: EngineStats;
+  onCrash(listener: (message: string) => void): () => void;
+  request(channel: string, request: Request): Promise<Reply>;
+  render(channel: string, scene: string, params: unknown, width: number, height: number, options?: RenderOptions): Promise<RenderResult>;
+  trace<T = unknown>(channel: string, name: string, params: unknown): Promise<T>;
+  experiment(channel: string, name: string, params: unknown, onStep?: (c: Curve) => void): Promise<Curve>;
+  sanitize<T = Record<string, unknown>>(name: string, raw: unknown): Promise<Sanitized<T>>;
+  cancel(channel: string): void;
+}
+
+/** The engine as one widget sees it: every request (and every step of an experiment) first
+ * waits for `gate`, which holds it while the widget cannot be seen. Restores are never held. */
+export function gated(e: Engine, gate: Gate): EngineApi {
+  return {
+    size: e.size,
+    stats: e.stats,
+    onCrash: (l) => e.onCrash(l),
+    request: (c, r) => e.request(c, r, gate),
+    render: (c, scene, p, w, h, o = {}) => e.render(c, scene, p, w, h, { ...o, gate }),
+    trace<T>(c: string, n: string, p: unknown) {
+      return e.trace<T>(c, n, p, gate);
+    },
+    experiment: (c, n, p, onStep) => e.experiment(c, n, p, onStep, gate),
+    sanitize<T>(n: string, raw: unknown) {
+      return e.sanitize<T>(n, raw);
+    },
+    cancel: (c) => e.cancel(c),
+  };
 }
 
 export const engine = new Engine();

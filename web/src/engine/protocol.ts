@@ -17,7 +17,9 @@ export type Request =
   /** A link's state restored by the core, field by field. */
   | { kind: 'sanitize'; name: string; raw: unknown }
   /** Test-only: makes the wasm core panic, to exercise the recovery path. */
-  | { kind: 'test-panic'; message: string };
+  | { kind: 'test-panic'; message: string }
+  /** Test hook: keeps the worker busy for `ms` (a long computation that only a cancel stops early). */
+  | { kind: 'test-busy'; ms: number };
 
 export interface Image {
   width: number;
@@ -43,15 +45,18 @@ export type Reply =
   | { kind: 'trace'; data: unknown }
   | { kind: 'experiment-step'; step: ExperimentStep }
   | { kind: 'sanitize'; sanitized: Sanitized }
-  | { kind: 'test-panic' };
+  | { kind: 'test-panic' }
+  | { kind: 'test-busy' };
 
 export interface RequestMessage {
   id: number;
   request: Request;
 }
 
+/** Every answer carries the size of the worker's wasm memory in bytes (`npm run bench` reports
+ * its growth). */
 export type ResponseMessage =
-  | { id: number; ok: true; reply: Reply }
+  | { id: number; ok: true; reply: Reply; wasmBytes?: number }
   /** `fatal`: the wasm module trapped (a panic); the client restarts that worker. */
-  | { id: number; ok: false; error: string; fatal: boolean }
+  | { id: number; ok: false; error: string; fatal: boolean; wasmBytes?: number }
   | { id: -1; ok: true; ready: true };

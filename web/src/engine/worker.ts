@@ -7,7 +7,16 @@ import type { Image, Reply, RequestMessage, ResponseMessage } from './protocol';
 
 const scope = self as unknown as DedicatedWorkerGlobalScope;
 let engine: core.Engine | null = null;
-const ready = init({ module_or_path: wasmUrl }).then(() => {
+let memory: WebAssembly.Memory | null = null;
+const wasmBytes = () => {
+  try {
+    return memory?.buffer.byteLength;
+  } catch {
+    return undefined;
+  }
+};
+const ready = init({ module_or_path: wasmUrl }).then((out) => {
+  memory = out.memory;
   engine = new core.Engine();
   scope.postMessage({ id: -1, ok: true, ready: true } satisfies ResponseMessage);
 });
@@ -40,6 +49,11 @@ function handle(msg: RequestMessage): { reply: Reply; transfer: Transferable[] }
     case 'test-panic':
       core.test_panic(r.message);
       return { reply: { kind: 'test-panic' }, transfer: [] };
+    case 'test-busy': {
+      const end = performance.now() + Math.min(Math.max(r.ms, 0), 60_000);
+      while (performance.now() < end);
+      return { reply: { kind: 'test-busy' }, transfer: [] };
+    }
   }
 }
 
@@ -48,7 +62,7 @@ scope.onmessage = async (ev: MessageEvent<RequestMessage>) => {
   const msg = ev.data;
   try {
     const { reply, transfer } = handle(msg);
-    scope.postMessage({ id: msg.id, ok: true, reply } satisfies ResponseMessage, transfer);
+    scope.postMessage({ id: msg.id, ok: true, reply, wasmBytes: wasmBytes() } satisfies ResponseMessage, transfer);
   } catch (err) {
     // A wasm trap (RuntimeError) means a Rust panic: the module's state is no longer trusted.
     const trapped = err instanceof WebAssembly.RuntimeError;
@@ -62,6 +76,6 @@ scope.onmessage = async (ev: MessageEvent<RequestMessage>) => {
       }
       error = `the engine crashed: ${panic || error}`;
     }
-    scope.postMessage({ id: msg.id, ok: false, error, fatal: trapped } satisfies ResponseMessage);
+    scope.postMessage({ id: msg.id, ok: false, error, fatal: trapped, wasmBytes: wasmBytes() } satisfies ResponseMessage);
   }
 };

@@ -7,10 +7,15 @@ import { Dropped } from '../engine/client';
 import { withDefaultAt } from './link-state';
 import type { WidgetContext } from './registry';
 
-const CHROME = `<progress class="widget-progress" data-role="progress" max="1" value="0" hidden></progress>
-  <div class="widget-status" data-role="status"></div>
+const CHROME = `<div class="widget-progress-row"><progress class="widget-progress" data-role="progress" max="1" value="0" hidden></progress>
+  <button type="button" class="widget-action" data-role="cancel" hidden aria-label="cancel the computation">cancel</button></div>
+  <div class="widget-status-row"><div class="widget-status" data-role="status"></div>
+  <button type="button" class="widget-action" data-role="export" title="save the picture as PNG" aria-label="save the widget's picture as a PNG file">PNG</button></div>
   <div class="widget-error" data-role="error" role="alert" hidden></div>
   <div class="widget-notice" data-role="notice" hidden></div>`;
+
+/** How long a computation runs before its progress bar (and cancel button) appear. */
+const REVEAL_MS = 250;
 
 export class Kit {
   destroyed = false;
@@ -32,6 +37,8 @@ export class Kit {
     this.errorBox = this.q('error');
     this.noticeBox = this.q('notice');
     this.statusBox = this.q('status');
+    this.q('cancel').addEventListener('click', () => this.cancel());
+    this.q('export').addEventListener('click', () => void this.exportPng());
     this.onDestroy(ctx.engine.onCrash((msg) => this.showError(`${msg} — the engine was restarted; change any control to continue.`)));
   }
 
@@ -46,13 +53,80 @@ export class Kit {
   }
 
   /** Shows how much of a long computation is done (bands of a frame, steps of an experiment);
-   * hidden again once `done` reaches `total`. */
-  progress(done: number, total: number) {
+   * hidden again once `done` reaches `total`. With the engine `channel` it runs on, the
+   * computation can be cancelled meanwhile. */
+  progress(done: number, total: number, channel?: string) {
     const bar = this.q<HTMLProgressElement>('progress');
     bar.max = Math.max(1, total);
     bar.value = done;
-    bar.hidden = done >= total;
     this.root.dataset.progress = `${done}/${total}`;
+    this.busy = done < total;
+    this.running = this.busy ? channel ?? null : null;
+    if (done >= total) {
+      window.clearTimeout(this.reveal);
+      this.reveal = 0;
+      bar.hidden = true;
+      this.q('cancel').hidden = true;
+    } else if (bar.hidden && !this.reveal) {
+      // Only a computation still running after a moment shows its bar: frames while dragging
+      // come and go without the layout jumping.
+      this.reveal = window.setTimeout(() => {
+        this.reveal = 0;
+        if (this.destroyed || !this.busy) return;
+        bar.hidden = false;
+        this.q('cancel').hidden = this.running === null;
+      }, REVEAL_MS);
+    } else if (!bar.hidden) this.q('cancel').hidden = this.running === null;
+  }
+
+  private running: string | null = null;
+  private busy = false;
+  private reveal = 0;
+
+  /** Stops the computation in progress: the picture stays as it was, any change starts anew. */
+  cancel() {
+    if (this.running === null) return;
+    window.clearTimeout(this.reveal);
+    this.reveal = 0;
+    this.ctx.engine.cancel(this.running);
+    this.running = null;
+    this.busy = false;
+    this.q('cancel').hidden = true;
+    this.q<HTMLProgressElement>('progress').hidden = true;
+    this.root.dataset.cancelled = String(Number(this.root.dataset.cancelled ?? 0) + 1);
+    this.status(`Cancelled at ${this.root.dataset.progress} — change any control to compute again.`);
+    this.root.dataset.ready = 'true';
+  }
+
+  /** The picture the PNG button saves: the canvas marked `data-role="image"`, else the largest
+   * canvas that is not a plot's. */
+  imageCanvas(): HTMLCanvasElement | null {
+    const marked = this.root.querySelector<HTMLCanvasElement>('canvas[data-role="image"]');
+    if (marked) return marked;
+    const all = [...this.root.querySelectorAll<HTMLCanvasElement>('canvas')].filter((c) => !c.closest('.uplot'));
+    return all.sort((a, b) => b.width * b.height - a.width * a.height)[0] ?? null;
+  }
+
+  /** Saves the widget's picture as `illum-<widget>.png` (the canvas's own pixels). */
+  async exportPng() {
+    const canvas = this.imageCanvas();
+    if (!canvas || canvas.width === 0 || canvas.height === 0) {
+      this.status('Nothing to save: this widget has no picture yet.');
+      return;
+    }
+    const blob = await new Promise<Blob | null>((r) => canvas.toBlob(r, 'image/png'));
+    if (!blob) {
+      this.status('The picture could not be encoded as PNG.');
+      return;
+    }
+    const url = URL.createObjectURL(blob);
+    const a = document.createElement('a');
+    a.href = url;
+    a.download = `illum-${this.root.dataset.widget ?? this.root.dataset.widgetPending ?? 'widget'}.png`;
+    document.body.append(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(url), 10_000);
   }
 
   showError(msg: string | null) {

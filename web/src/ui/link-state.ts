@@ -4,7 +4,7 @@
 // core's; the core then checks the parameters the state stands for (`restoreLink`), so a link the
 // page accepts is one the core accepts.
 
-import type { Engine } from '../engine/client';
+import type { EngineApi as Engine } from '../engine/client';
 import type { Kit } from './kit';
 
 const isFiniteNumber = (v: unknown): v is number => typeof v === 'number' && Number.isFinite(v);

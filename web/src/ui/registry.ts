@@ -1,10 +1,12 @@
 // The widget registry and what every widget is: a module that mounts into a root element and
 // renders by asking the engine. Widgets are imported lazily, when their slide is shown.
 
-import type { Engine } from '../engine/client';
+import type { EngineApi } from '../engine/client';
 
 export interface WidgetContext {
-  engine: Engine;
+  /** The engine pool; requests wait while the widget cannot be seen (off screen, in a hidden
+   * tab or browser tab), except before its first frame. */
+  engine: EngineApi;
   /** State restored from the URL, or undefined; the widget validates it (through the core). */
   initialState: unknown;
   /** Called whenever the state worth sharing changes (the deck writes it into the URL). */

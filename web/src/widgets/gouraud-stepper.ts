@@ -145,8 +145,37 @@ export const mount: MountFn = (root, ctx) => {
     stepper.setCount(steps.length, state.step);
   }
 
+  // The vertices as number fields: what a drag does, for the keyboard (arrows step a quarter pixel).
+  const fields = state.tri.map((_, j) =>
+    (['x', 'y'] as const).map((axis) => {
+      const input = document.createElement('input');
+      Object.assign(input, { type: 'number', min: '0', max: String(axis === 'x' ? W : H), step: String(SNAP) });
+      input.dataset.param = `${axis}${j + 1}`;
+      input.setAttribute('aria-label', `${axis} of vertex V${j + 1}`);
+      input.addEventListener('input', () => {
+        const v = Number(input.value);
+        if (input.value === '' || !Number.isFinite(v)) return;
+        const c = Math.min(Math.max(Math.round(v / SNAP) * SNAP, 0), axis === 'x' ? W : H);
+        if (c === state.tri[j][axis]) return;
+        state.tri[j][axis] = c;
+        request();
+      });
+      return input;
+    }),
+  );
+  kit.q('vertices').append(
+    ...fields.map(([x, y], j) => {
+      const span = document.createElement('span');
+      span.innerHTML = `V<sub>${j + 1}</sub> `;
+      span.append('(', x, ', ', y, ')');
+      return span;
+    }),
+  );
   const showVertices = () =>
-    (kit.q('vertices').innerHTML = state.tri.map((v, j) => `<span>V<sub>${j + 1}</sub> (${num(v.x)}, ${num(v.y)})</span>`).join(''));
+    fields.forEach(([x, y], j) => {
+      if (document.activeElement !== x) x.value = num(state.tri[j].x);
+      if (document.activeElement !== y) y.value = num(state.tri[j].y);
+    });
 
   function buildControls() {
     const sliders = state.tri.map((v, k) =>

@@ -23,8 +23,8 @@ export const mount: MountFn = (root, ctx) => {
     ctx,
     `<div class="widget-lambert">
       <div class="widget-figure">
-        <canvas class="widget-canvas" width="${SIDE}" height="${SIDE}" data-role="image"
-          aria-label="sphere shaded with ambient plus diffuse reflection; drag to move the light"></canvas>
+        <canvas class="widget-canvas" width="${SIDE}" height="${SIDE}" data-role="image" tabindex="0"
+          aria-label="sphere shaded with ambient plus diffuse reflection; drag to move the light, or focus and turn it with the arrow keys (shift: larger steps)"></canvas>
         <div data-role="chrome"></div>
       </div>
       <div class="widget-controls" data-role="controls"></div>
@@ -68,7 +68,7 @@ export const mount: MountFn = (root, ctx) => {
   async function frame(samples: number, gen: number): Promise<boolean> {
     const t0 = performance.now();
     const r = await kit.call(
-      ctx.engine.render('lambert-sphere', 'lambert-sphere', { ...state, samples }, SIDE, SIDE, { onProgress: (d, t) => kit.progress(d, t) }),
+      ctx.engine.render('lambert-sphere', 'lambert-sphere', { ...state, samples }, SIDE, SIDE, { onProgress: (d, t) => kit.progress(d, t, 'lambert-sphere') }),
     );
     if (!r || gen !== generation) return false;
     putImage(canvas, r.images[0]);
@@ -115,7 +115,7 @@ export const mount: MountFn = (root, ctx) => {
         ctx.engine.experiment('lambert-sphere:experiment', EXPERIMENT.name, { ...state, samples: 1 }, (partial) => {
           curve = partial;
           redrawPlot();
-          kit.progress(partial.points.length, EXPERIMENT.settings.length);
+          kit.progress(partial.points.length, EXPERIMENT.settings.length, 'lambert-sphere:experiment');
         }),
       );
       if (c) {
@@ -135,6 +135,24 @@ export const mount: MountFn = (root, ctx) => {
       changed(true);
     }),
   );
+
+  // The keyboard's way to move the light: arrows turn L about the view's vertical or horizontal
+  // axis (x right, y up, z towards the viewer) by 5° (15° with shift).
+  canvas.addEventListener('keydown', (ev) => {
+    if (ev.altKey || ev.ctrlKey || ev.metaKey) return;
+    const turn: Record<string, [number, number]> = { ArrowLeft: [0, -1], ArrowRight: [0, 1], ArrowUp: [1, 1], ArrowDown: [1, -1] };
+    const t = turn[ev.key];
+    if (!t) return;
+    ev.preventDefault();
+    ev.stopPropagation();
+    const a = ((ev.shiftKey ? 15 : 5) * t[1] * Math.PI) / 180;
+    const [x, y, z] = state.light;
+    const c = Math.cos(a), s = Math.sin(a);
+    const l: [number, number, number] = t[0] === 0 ? [x * c + z * s, y, z * c - x * s] : [x, y * c + z * s, z * c - y * s];
+    const n = Math.hypot(...l) || 1;
+    state.light = l.map((v) => Number((v / n).toFixed(6))) as [number, number, number];
+    changed(true);
+  });
 
   void (async () => {
     const restored = await kit.restore<LambertSphere>('lambert-sphere');
