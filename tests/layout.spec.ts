@@ -15,10 +15,16 @@ for (const [width, height] of [
       await page.goto(`./#/${s.n}`);
       await expect(page.locator('#app')).toHaveAttribute('data-slide', String(s.n));
       for (const id of s.widgets) await expect(page.locator(`[data-widget="${id}"]`)).toHaveAttribute('data-ready', 'true');
-      // The fit runs on the next frames after the widgets change size.
-      await page.waitForTimeout(120);
-      const m = await page.evaluate(() => ({ w: document.documentElement.scrollWidth, h: document.documentElement.scrollHeight }));
-      if (m.w > width + 1 || (width > height && m.h > height + 1)) bad.push(`slide ${s.n}: ${m.w}×${m.h}`);
+      // The fit runs on the next frames after the widgets change size (a plot or a status line
+      // may arrive after the ready signal), so the page gets a few seconds to settle.
+      const measure = () => page.evaluate(() => ({ w: document.documentElement.scrollWidth, h: document.documentElement.scrollHeight }));
+      const over = (m: { w: number; h: number }) => m.w > width + 1 || (width > height && m.h > height + 1);
+      let m = await measure();
+      for (let k = 0; k < 30 && over(m); k++) {
+        await page.waitForTimeout(100);
+        m = await measure();
+      }
+      if (over(m)) bad.push(`slide ${s.n}: ${m.w}×${m.h}`);
     }
     expect(bad).toEqual([]);
     await page.close();
