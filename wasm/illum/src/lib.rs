@@ -17,5 +17,6 @@ pub mod sample;
 pub mod scene;
 pub mod shading;
 pub mod spec;
+pub mod texture;
 
 pub use error::Error;

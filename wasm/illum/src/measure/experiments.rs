@@ -12,6 +12,8 @@ pub fn all() -> Vec<Experiment> {
         .chain(shading_compare::all())
         .chain(crate::radiosity::experiments())
         .chain(crate::ray::experiments())
+        .chain(crate::texture::experiments())
+        .chain(crate::shading::experiments::experiments())
         .collect()
 }
 
@@ -27,6 +29,9 @@ pub fn by_name(name: &str, params_json: &str) -> Result<Experiment, Error> {
             LAMBERT_SUPERSAMPLING,
             params_json,
         )?)),
+        _ if crate::texture::experiment_names().contains(&name) => {
+            crate::texture::experiment_by_name(name, params_json)
+        }
         _ => match shading_compare::parse_name(name) {
             Some((method, mesh)) => shading_compare::with_params(method, mesh, params_json),
             None => all()
