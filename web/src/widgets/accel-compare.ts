@@ -23,6 +23,8 @@ const SEEDS = catalog.range(ENTRY, 'seed');
 /** Side of the images shown, and of the sweep's frames (only their figures are used). */
 const SIDE = 128;
 const SWEEP_SIDE = 48;
+/** The sweep's engine channel (its own, so a frame never drops it; the kit can cancel it). */
+const SWEEP = 'accel-compare:sweep';
 
 interface State {
   objects: number;
@@ -83,10 +85,14 @@ export const mount: MountFn = (root, ctx) => {
   async function runSweep(ladder: number[]) {
     const seed = (sweepSeed = state.seed);
     sweep.clear();
+    kit.progress(0, ladder.length, SWEEP);
     for (const n of ladder) {
-      const r = await kit.call(ctx.engine.render('accel-compare:sweep', ENTRY.name, { objects: n, seed }, SWEEP_SIDE, SWEEP_SIDE));
-      if (!r || sweepSeed !== seed) return;
+      const r = await kit.call(ctx.engine.render(SWEEP, ENTRY.name, { objects: n, seed }, SWEEP_SIDE, SWEEP_SIDE));
+      if (sweepSeed !== seed) return;
+      // Cancelled (or failed): the next change measures the ladder anew.
+      if (!r) return void (sweepSeed = -1);
       sweep.set(n, (r.stats as unknown as CompareFigures).methods as MethodFigures[]);
+      kit.progress(sweep.size, ladder.length, SWEEP);
       redrawPlots();
       kit.q('plot-caption').textContent = `µs per ray against objects (log-log)${sweep.size < ladder.length ? ` · measuring ${sweep.size}/${ladder.length}…` : ''}`;
     }

@@ -41,7 +41,7 @@ export function stepHtml(t: GridTraversal, k: number): string {
       potential.map((f) => `<b style="color:var(--c${f.axis})">${tex(`N = ${normal(f)}`, false)}</b>`).join(' ') +
       ` <span class="gt-muted">· not: ${others.map((f) => tex(`${normal(f)}\\,(${num(f.u_dot_n)})`, false)).join(' ')}</span></div>`,
   );
-  for (const f of potential) parts.push(`<div class="gt-line" data-role="s" data-axis="${f.axis}">${tex(sLine(f, s, s.exit.includes(f.axis)))}</div>`);
+  for (const f of potential) parts.push(`<div class="gt-line" data-role="s" data-axis="${f.axis}" data-upper="${f.normal[f.axis] > 0}" data-value="${f.s}">${tex(sLine(f, s, s.exit.includes(f.axis)))}</div>`);
   const exitText = s.exit.length > 1 ? `the ${s.exit.map((a) => AXIS[a]).join(' and ')} faces at once (an edge or corner: a diagonal step)` : `the ${AXIS[s.exit[0]]} face`;
   parts.push(
     `<div class="gt-line">${tex(`P_{out} = P_{in} + s_{\\min}\\,u = ${vec(s.p_out)}`)}</div>` +

@@ -6,7 +6,7 @@
 
 import * as catalog from '../engine/catalog';
 import type { GridCase, GridTraversal, GridTraversalRequest } from '../engine/generated/core';
-import { onDrag, pointerFraction } from '../ui/canvas';
+import { onDrag, pointerLocal } from '../ui/canvas';
 import { offered, select, slider } from '../ui/controls';
 import { Kit } from '../ui/kit';
 import { startFromLink, type CoreParams, type LinkState } from '../ui/link-state';
@@ -107,9 +107,11 @@ export const mount: MountFn = (root, ctx) => {
       step: String(k),
       steps: String(trace.steps.length),
       cell: s ? s.cell.join(',') : '',
+      t: s ? `${s.t_in},${s.t_out}` : '',
       exit: s ? s.exit.join(',') : '',
       sector: s?.trial ? String(s.trial.sector) : '',
       agree: String(trace.agree),
+      ray: JSON.stringify([trace.origin, trace.direction]),
     });
     kit.frame(performance.now() - t0 + traceMs, state);
   }
@@ -168,9 +170,8 @@ export const mount: MountFn = (root, ctx) => {
   // Dragging: near the origin dot moves the origin, anywhere else aims the ray there (x, y).
   let moving: 'origin' | 'aim' | null = null;
   const toGrid = (ev: PointerEvent) => {
-    const { fx, fy } = pointerFraction(canvas, ev);
-    const f = frameOf(canvas, GRIDS[state.mode]);
-    return f.toGrid(fx * f.width, fy * f.height);
+    const { x, y } = pointerLocal(canvas, ev);
+    return frameOf(canvas, GRIDS[state.mode]).toGrid(x, y);
   };
   kit.onDestroy(
     onDrag(

@@ -5,7 +5,7 @@
 
 import * as catalog from '../engine/catalog';
 import type { OctreeView, OctreeViewRequest } from '../engine/generated/core';
-import { onDrag } from '../ui/canvas';
+import { onDrag, pointerLocal } from '../ui/canvas';
 import { offered, slider, toggle } from '../ui/controls';
 import { Kit } from '../ui/kit';
 import { startFromLink, type CoreParams, type LinkState } from '../ui/link-state';
@@ -120,6 +120,7 @@ export const mount: MountFn = (root, ctx) => {
         `and tests ${r.tests} of ${r.brute_tests} objects${r.hit ? ` · hit object ${r.hit.object} at t = ${r.hit.t.toFixed(3)}` : ' · no hit'}`,
     );
     root.dataset.tests = String(r.tests);
+    root.dataset.hit = r.hit ? `${r.hit.object}:${r.hit.t}` : 'none';
     stepper.setCount(Math.max(1, r.visits.length), state.step);
   }
 
@@ -161,12 +162,13 @@ export const mount: MountFn = (root, ctx) => {
     onDrag(
       canvas,
       (ev) => {
+        const p = pointerLocal(canvas, ev);
         if (last && ev.type !== 'pointerdown') {
-          state.yaw = Math.max(-Math.PI, Math.min(Math.PI, state.yaw + (ev.clientX - last.x) * 0.01));
-          state.pitch = Math.max(-1.5, Math.min(1.5, state.pitch + (ev.clientY - last.y) * 0.01));
+          state.yaw = Math.max(-Math.PI, Math.min(Math.PI, state.yaw + (p.x - last.x) * 0.01));
+          state.pitch = Math.max(-1.5, Math.min(1.5, state.pitch + (p.y - last.y) * 0.01));
           draw();
         }
-        last = { x: ev.clientX, y: ev.clientY };
+        last = p;
       },
       () => {
         last = null;
