@@ -123,6 +123,7 @@ export const mount: MountFn = (root, ctx) => {
     if (!r) return;
     trace = r;
     traceMs = performance.now() - t0;
+    uz?.set(r.direction[2]); // a case's ray shows its own u_z
     kit.status(
       r.steps.length
         ? `${r.steps.length} cells from t = ${r.enter?.toFixed(3)} to ${r.leave?.toFixed(3)} · trial plane: ${r.extra_calculations} extra calculations` +
