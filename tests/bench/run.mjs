@@ -14,7 +14,7 @@ const FRAMES = Number(process.env.BENCH_FRAMES ?? 120);
 const ONLY = process.env.BENCH_ONLY?.split(',');
 const want = (section) => !ONLY || ONLY.includes(section);
 const JSON_OUT = process.argv.includes('--json');
-const port = 4174;
+const port = Number(process.env.BENCH_PORT ?? 4174);
 const mount = '/bench/';
 const server = spawn(process.execPath, ['tests/serve.mjs', String(port), mount], { stdio: ['ignore', 'pipe', 'inherit'] });
 await new Promise((resolve) => server.stdout.once('data', resolve));
@@ -281,6 +281,11 @@ try {
   }, { frames: Math.max(10, Math.round(FRAMES / 4)), base, raydef, bunny });
   const rays = raydef.width * raydef.height;
   const rate = (o) => (o ? Math.round(rays / (o.median_ms / 1000)) : null);
+  const best = (...o) => {
+    const [a, b, p] = o.map((x) => (x ? Math.round(rays / (x.min_ms / 1000)) : null));
+    const ratio = (x) => (x && p ? Math.round((x / p) * 100) / 100 : null);
+    return { best_one_worker_rays_per_second: a, best_all_workers_rays_per_second: b, best_three_mesh_bvh_rays_per_second: p, best_ratio_one_worker: ratio(a), best_ratio_all_workers: ratio(b) };
+  };
   const [one, all, peerCast] = [summary(cast.one.frame), summary(cast.all.frame), summary(cast.peer.frame)];
   figures.raycast = {
     rays,
@@ -300,6 +305,8 @@ try {
     three_mesh_bvh_build_ms: cast.peer.build_ms,
     ratio_one_worker: rate(one) && rate(peerCast) ? Math.round((rate(one) / rate(peerCast)) * 100) / 100 : null,
     ratio_all_workers: rate(all) && rate(peerCast) ? Math.round((rate(all) / rate(peerCast)) * 100) / 100 : null,
+    // On a shared machine the median carries other processes' load: the best frames too.
+    ...best(one, all, peerCast),
   };
   const m = (v) => (v ? (v / 1e6).toFixed(2) : '—');
   say(`ray casting the bunny, ${rays} rays of raydef.json (${cast.one.hits} hits, ${cast.one.structure}): one worker ${m(rate(one))} Mrays/s (${fmt(one)} frames), ` +
@@ -308,7 +315,8 @@ try {
     cast.peer.error
       ? `three-mesh-bvh: could not run (${cast.peer.error})`
       : `three-mesh-bvh raycastFirst, same mesh and rays (${cast.peer.hits} hits): ${m(rate(peerCast))} Mrays/s (${fmt(peerCast)} frames) → ours/peer = ` +
-          `${figures.raycast.ratio_one_worker}× with one worker, ${figures.raycast.ratio_all_workers}× with ${cast.workers}`,
+          `${figures.raycast.ratio_one_worker}× with one worker, ${figures.raycast.ratio_all_workers}× with ${cast.workers}` +
+          ` (best frames: ${figures.raycast.best_ratio_one_worker}× and ${figures.raycast.best_ratio_all_workers}×)`,
   );
   }
 
