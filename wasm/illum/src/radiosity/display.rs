@@ -22,6 +22,10 @@ pub struct DisplayMesh {
     pub triangle_element: Vec<u32>,
     /// Adjacency: the elements sharing each vertex.
     pub vertex_elements: Vec<Vec<u32>>,
+    /// Which edges of each triangle are edges of its element (bit `k`: the edge from the
+    /// triangle's vertex `k` to vertex `k + 1`), so the patch mesh can be drawn without the
+    /// diagonals that split a parallelogram into two triangles.
+    pub element_edges: Vec<u8>,
 }
 
 /// Builds the display mesh of `patches` (elements) with surface ids `surface` and radiosities
@@ -44,6 +48,7 @@ pub fn display_mesh(patches: &[Patch], surface: &[usize], b: &[Rgb]) -> DisplayM
         vertex_rgb: Vec::new(),
         triangle_element: Vec::new(),
         vertex_elements: Vec::new(),
+        element_edges: Vec::new(),
     };
     let mut sums: Vec<[f64; 3]> = Vec::new();
     for k in 0..n {
@@ -70,9 +75,14 @@ pub fn display_mesh(patches: &[Patch], surface: &[usize], b: &[Rgb]) -> DisplayM
             }
             mesh.vertex_elements[id as usize].push(k as u32);
         }
-        for t in 1..ids.len() - 1 {
+        let last = ids.len() - 1;
+        for t in 1..last {
             mesh.triangles.push([ids[0], ids[t], ids[t + 1]]);
             mesh.triangle_element.push(k as u32);
+            // The fan's middle edge is always on the element's boundary; the first and the last
+            // edge only at the fan's ends (elsewhere they are the diagonals).
+            mesh.element_edges
+                .push(0b010 | (t == 1) as u8 | (((t + 1 == last) as u8) << 2));
         }
     }
     mesh.vertex_rgb = sums
@@ -102,6 +112,14 @@ mod tests {
         let m = display_mesh(&e, &[0; 4], &b);
         assert_eq!(m.positions.len(), 9);
         assert_eq!(m.triangles.len(), 8);
+        // Each parallelogram's two triangles share the diagonal, which is not drawn.
+        assert_eq!(&m.element_edges[..2], &[0b011, 0b110]);
+        let tri = display_mesh(
+            &[Patch::triangle(DVec3::ZERO, DVec3::X, DVec3::Y)],
+            &[0],
+            &b,
+        );
+        assert_eq!(tri.element_edges, vec![0b111]);
         let at = |x: f32, y: f32| {
             m.positions
                 .iter()

@@ -250,6 +250,12 @@ pub const CORNELL_LIGHT_RADIANCE: Rgb = [18.387, 13.9873, 6.75357];
 pub const CORNELL_LIGHT_RHO: f64 = 0.78;
 /// Height of the light quad, just below the ceiling at 548.8.
 pub const CORNELL_LIGHT_Y: f64 = 548.7;
+/// The published camera: at (278, 273, −800) mm looking along +z with +y up.
+pub const CORNELL_CAMERA_POSITION: [f64; 3] = [278.0, 273.0, -800.0];
+/// The camera's focal length and its square film's side, in mm: a vertical field of view of
+/// `2·atan(12.5/35) ≈ 39.3°`.
+pub const CORNELL_FOCAL_MM: f64 = 35.0;
+pub const CORNELL_FILM_MM: f64 = 25.0;
 /// The surface names of the Cornell box, in the order `--per-surface` lists them.
 pub const CORNELL_SURFACES: [&str; 8] = [
     "floor",

@@ -7,10 +7,12 @@
 //! [`gouraud`] is the f64 form of Gouraud shading on one screen triangle with its step trace (the
 //! stepper widget and `illum gouraud`), [`phong`] the same for Phong's interpolated normals (the
 //! normal-arrows widget); [`renderer`] draws whole meshes in f32 (the comparison widgets,
-//! `illum render --scene teapot`); [`scanline`] is the traversal all three share.
+//! `illum render --scene teapot`); [`colours`] draws given vertex or face colours instead of the
+//! model (the radiosity display); [`scanline`] is the traversal all of them share.
 
 pub mod camera;
 pub mod clip;
+pub mod colours;
 pub mod gouraud;
 pub mod phong;
 pub mod profile;
@@ -18,6 +20,7 @@ pub mod renderer;
 pub mod scanline;
 
 pub use camera::{Camera, Projection};
+pub use colours::{ColouredMesh, Colours, EdgeStyle};
 pub use renderer::{
     draw_scene, probe_surface, render, render_meshes, Frame, Options, Renderer, Shading, Stats,
 };

@@ -114,8 +114,8 @@ pub struct Renderer {
     width: u32,
     height: u32,
     rows: Rows,
-    intensity: Vec<Vec3>,
-    depth: Vec<f32>,
+    pub(super) intensity: Vec<Vec3>,
+    pub(super) depth: Vec<f32>,
     /// A column of the band whose frontmost surface point and normal an exact-normal draw
     /// records (see [`probe_surface`]).
     probe: Option<u32>,
@@ -154,18 +154,18 @@ fn check_mesh(mesh: &Mesh) -> Result<(), Error> {
 }
 
 /// Everything a per-triangle rasterization needs besides the buffers.
-struct Target<'a> {
-    proj: &'a Projection,
-    rows: Rows,
-    intensity: &'a mut [Vec3],
-    depth: &'a mut [f32],
-    stats: &'a mut Stats,
+pub(super) struct Target<'a> {
+    pub(super) proj: &'a Projection,
+    pub(super) rows: Rows,
+    pub(super) intensity: &'a mut [Vec3],
+    pub(super) depth: &'a mut [f32],
+    pub(super) stats: &'a mut Stats,
 }
 
 impl Target<'_> {
     /// Clips, projects and fills one triangle whose attribute slot 0 is reserved for the depth;
     /// `shade` turns the column and the interpolated attributes of a pixel into its intensity.
-    fn fill<const N: usize>(
+    pub(super) fn fill<const N: usize>(
         &mut self,
         tri: [ClipVertex<N>; 3],
         screen: [Option<(DVec2, f32)>; 3],

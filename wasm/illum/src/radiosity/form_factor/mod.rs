@@ -4,7 +4,9 @@
 //! Three ways to compute them, each in its own file: [`analytic`] (Lambert's exact
 //! point-to-polygon form factor integrated by quadrature, the reference), [`hemicube`] (Cohen and
 //! Greenberg's item buffer), [`monte_carlo`] (seeded sampling); [`closed_form`] holds the
-//! configurations of the literature they are tested against. [`compute`] fills the dense matrix
+//! configurations of the literature they are tested against; [`nusselt`] the projection of a
+//! polygon onto the hemisphere and the unit circle. [`compute`] (or [`MatrixJob`], a few rows at
+//! a time) fills the dense matrix
 //! of a subdivided scene by one of them, with visibility, and reports the properties of
 //! "Radiosity: Form Factors" — `F_ii = 0` (enforced: a planar patch never sees itself),
 //! `Σ_j F_ij ≤ 1`, reciprocity `A_i F_ij = A_j F_ji` — in [`Properties`].
@@ -13,7 +15,9 @@ pub mod analytic;
 pub mod closed_form;
 pub mod hemicube;
 pub mod monte_carlo;
+pub mod nusselt;
 
+use super::patch::Patch;
 use super::scene::{Elements, Scene};
 use super::visibility::{segment_blocked, Occluders};
 use crate::error::{check_range, Error};
@@ -230,44 +234,116 @@ fn worth_evaluating(
 /// scene's occluders. Elements of one scene patch are coplanar (F = 0) and pairs facing away are
 /// skipped; both are counted. Errors: an invalid method names its field.
 pub fn compute(scene: &Scene, elements: &Elements, method: &Method) -> Result<FormFactors, Error> {
-    method.validate()?;
-    let n = elements.len();
-    let occ = Occluders::of(scene);
-    let mut stats = FormFactorStats {
-        method: method.name().into(),
-        pairs: (n * n.saturating_sub(1)) as u64,
-        occluders: occ.indices.len(),
-        ..Default::default()
-    };
-    if occ.none() {
-        stats.visibility_skipped_reason = Some(format!("no occluders: {}", occ.skipped_reason));
-    }
-    let mut f = vec![0.0; n * n];
-    let patches: Vec<_> = elements.elements.iter().map(|e| e.patch).collect();
-    match *method {
-        Method::Hemicube {
-            resolution,
-            hemicubes,
-        } => {
-            let mut cube = hemicube::Hemicube::new(resolution)?;
-            for i in 0..n {
-                let row = hemicube::row(&patches[i], &patches, Some(i), hemicubes, &mut cube);
-                f[i * n..(i + 1) * n].copy_from_slice(&row);
-            }
-            let h = cube.stats;
-            stats.pairs_evaluated = h.targets_drawn;
-            stats.pairs_facing_away = h.below_horizon;
-            stats.pairs_coplanar = h.edge_on;
-            stats.hemicube = Some(h);
+    Ok(MatrixJob::new(scene, elements, method)?.finish())
+}
+
+/// The form-factor matrix computed a few rows at a time, so that a long computation (the
+/// `n²` pairs of a thousand elements) can pause between rows — for a widget that must stay
+/// responsive, or to report progress. Row by row it computes exactly what [`compute`] does.
+#[derive(Debug, Clone)]
+pub struct MatrixJob {
+    scene: Scene,
+    elements: Elements,
+    method: Method,
+    occ: Occluders,
+    patches: Vec<Patch>,
+    cube: Option<hemicube::Hemicube>,
+    f: Vec<f64>,
+    stats: FormFactorStats,
+    next: usize,
+}
+
+impl MatrixJob {
+    /// A job for the matrix of `elements` (cut from `scene`) by `method`; no row computed yet.
+    pub fn new(scene: &Scene, elements: &Elements, method: &Method) -> Result<MatrixJob, Error> {
+        method.validate()?;
+        let n = elements.len();
+        let occ = Occluders::of(scene);
+        let mut stats = FormFactorStats {
+            method: method.name().into(),
+            pairs: (n * n.saturating_sub(1)) as u64,
+            occluders: occ.indices.len(),
+            ..Default::default()
+        };
+        if occ.none() {
+            stats.visibility_skipped_reason = Some(format!("no occluders: {}", occ.skipped_reason));
         }
-        Method::Analytic { points, visibility } => {
-            for i in 0..n {
-                let ei = &elements.elements[i];
+        let cube = match *method {
+            Method::Hemicube { resolution, .. } => Some(hemicube::Hemicube::new(resolution)?),
+            _ => None,
+        };
+        Ok(MatrixJob {
+            scene: scene.clone(),
+            elements: elements.clone(),
+            method: *method,
+            occ,
+            patches: elements.elements.iter().map(|e| e.patch).collect(),
+            cube,
+            f: vec![0.0; n * n],
+            stats,
+            next: 0,
+        })
+    }
+
+    /// Rows in the matrix (its `n`).
+    pub fn rows(&self) -> usize {
+        self.elements.len()
+    }
+
+    /// Rows computed so far.
+    pub fn rows_done(&self) -> usize {
+        self.next
+    }
+
+    pub fn is_done(&self) -> bool {
+        self.next >= self.rows()
+    }
+
+    /// Computes up to `count` more rows; true once every row is done.
+    pub fn step(&mut self, count: usize) -> bool {
+        let end = (self.next + count).min(self.rows());
+        while self.next < end {
+            self.row(self.next);
+            self.next += 1;
+        }
+        self.is_done()
+    }
+
+    /// The whole matrix (computing the rows still missing).
+    pub fn finish(mut self) -> FormFactors {
+        self.step(usize::MAX);
+        if let Some(cube) = &self.cube {
+            let h = cube.stats;
+            self.stats.pairs_evaluated = h.targets_drawn;
+            self.stats.pairs_facing_away = h.below_horizon;
+            self.stats.pairs_coplanar = h.edge_on;
+            self.stats.hemicube = Some(h);
+        }
+        FormFactors {
+            n: self.rows(),
+            f: self.f,
+            stats: self.stats,
+        }
+    }
+
+    /// Row `i`: `F_ij` for every `j`.
+    fn row(&mut self, i: usize) {
+        let n = self.rows();
+        let (scene, occ, stats) = (&self.scene, &self.occ, &mut self.stats);
+        let ei = &self.elements.elements[i];
+        let out = &mut self.f[i * n..(i + 1) * n];
+        match self.method {
+            Method::Hemicube { hemicubes, .. } => {
+                if let Some(cube) = &mut self.cube {
+                    let row = hemicube::row(&ei.patch, &self.patches, Some(i), hemicubes, cube);
+                    out.copy_from_slice(&row);
+                }
+            }
+            Method::Analytic { points, visibility } => {
                 let xs = analytic::quadrature_points(&ei.patch, points as usize);
                 let ni = ei.patch.normal();
-                for j in 0..n {
-                    let ej = &elements.elements[j];
-                    if i == j || !worth_evaluating(ei, ej, &mut stats) {
+                for (j, (ej, out_j)) in self.elements.elements.iter().zip(out).enumerate() {
+                    if i == j || !worth_evaluating(ei, ej, stats) {
                         continue;
                     }
                     let ys = if occ.none() {
@@ -290,7 +366,7 @@ pub fn compute(scene: &Scene, elements: &Elements, method: &Method) -> Result<Fo
                                 stats.visibility_rays += 1;
                                 if !segment_blocked(
                                     scene,
-                                    &occ,
+                                    occ,
                                     x,
                                     y,
                                     (ei.source, ej.source),
@@ -302,16 +378,12 @@ pub fn compute(scene: &Scene, elements: &Elements, method: &Method) -> Result<Fo
                         }
                         fij += w * fx * vis;
                     }
-                    f[i * n + j] = fij;
+                    *out_j = fij;
                 }
             }
-        }
-        Method::MonteCarlo { samples, seed } => {
-            for i in 0..n {
-                let ei = &elements.elements[i];
-                for j in 0..n {
-                    let ej = &elements.elements[j];
-                    if i == j || !worth_evaluating(ei, ej, &mut stats) {
+            Method::MonteCarlo { samples, seed } => {
+                for (j, (ej, out_j)) in self.elements.elements.iter().zip(out).enumerate() {
+                    if i == j || !worth_evaluating(ei, ej, stats) {
                         continue;
                     }
                     if occ.none() {
@@ -325,14 +397,13 @@ pub fn compute(scene: &Scene, elements: &Elements, method: &Method) -> Result<Fo
                         samples,
                         monte_carlo::Estimator::PointPolygon,
                         &mut rng,
-                        Some((scene, &occ, (ei.source, ej.source))),
+                        Some((scene, occ, (ei.source, ej.source))),
                     );
                     stats.point_evaluations += samples as u64;
                     stats.visibility_tests += e.visibility_tests;
-                    f[i * n + j] = e.form_factor;
+                    *out_j = e.form_factor;
                 }
             }
         }
     }
-    Ok(FormFactors { n, f, stats })
 }

@@ -133,17 +133,69 @@ pub fn shoot(
     rows: &mut dyn Rows,
     opts: &SolveOptions,
 ) -> Result<Solution, Error> {
-    let n = rho.len();
-    let e_norm = max_norm(emission);
-    let mut b = emission.to_vec();
-    let mut unshot = emission.to_vec();
-    let mut history = Vec::new();
-    let mut trace = opts.trace.then(Trace::default);
-    let mut shots = 0u32;
-    let mut interactions = 0u64;
-    let mut shot_once = vec![false; n];
-    let mut converged = e_norm == 0.0;
-    while !converged && shots < opts.max_iterations {
+    let mut s = Shooter::new(rho, emission, area, opts);
+    while s.shoot_once(rows) {}
+    Ok(s.finish())
+}
+
+/// Progressive refinement one shot at a time: the state of the pseudocode between two refinement
+/// steps (`B`, the unshot `ΔB`), so that a caller can show or time each step, or pause between
+/// shots. [`shoot`] runs it to the end.
+#[derive(Debug, Clone)]
+pub struct Shooter<'a> {
+    rho: &'a [Rgb],
+    area: &'a [f64],
+    opts: SolveOptions,
+    e_norm: f64,
+    /// `B_j` so far.
+    pub b: Vec<Rgb>,
+    /// `ΔB_j`: received and not yet shot.
+    pub unshot: Vec<Rgb>,
+    history: Vec<f64>,
+    trace: Option<Trace>,
+    shots: u32,
+    interactions: u64,
+    shot_once: Vec<bool>,
+    converged: bool,
+}
+
+impl<'a> Shooter<'a> {
+    /// Initially `ΔB_i = B_i = E_i`.
+    pub fn new(rho: &'a [Rgb], emission: &[Rgb], area: &'a [f64], opts: &SolveOptions) -> Self {
+        let e_norm = max_norm(emission);
+        Shooter {
+            rho,
+            area,
+            opts: *opts,
+            e_norm,
+            b: emission.to_vec(),
+            unshot: emission.to_vec(),
+            history: Vec::new(),
+            trace: opts.trace.then(Trace::default),
+            shots: 0,
+            interactions: 0,
+            shot_once: vec![false; rho.len()],
+            converged: e_norm == 0.0,
+        }
+    }
+
+    /// Shots so far.
+    pub fn shots(&self) -> u32 {
+        self.shots
+    }
+
+    /// Whether another shot would run (not converged, shots left).
+    pub fn running(&self) -> bool {
+        !self.converged && self.shots < self.opts.max_iterations
+    }
+
+    /// One refinement step (nothing once converged or out of shots); returns [`Shooter::running`].
+    pub fn shoot_once(&mut self, rows: &mut dyn Rows) -> bool {
+        if !self.running() {
+            return false;
+        }
+        let (rho, area, n) = (self.rho, self.area, self.rho.len());
+        let unshot = &mut self.unshot;
         // select patch i with highest A_i · ΔB_i (the channels' sum: the patch's total unshot power)
         let (i, power) = (0..n)
             .map(|i| (i, area[i] * (unshot[i][0] + unshot[i][1] + unshot[i][2])))
@@ -161,59 +213,68 @@ pub fn shoot(
             for c in 0..3 {
                 let d_rad = rho[j][c] * delta_b[c] * scale;
                 unshot[j][c] += d_rad;
-                b[j][c] += d_rad;
+                self.b[j][c] += d_rad;
             }
-            interactions += 1;
+            self.interactions += 1;
         }
         unshot[i] = [0.0; 3];
-        shot_once[i] = true;
-        shots += 1;
-        let update = max_norm(&unshot) / e_norm;
-        history.push(update);
-        record(&mut trace, opts.max_trace_steps, || Step::Shot {
+        self.shot_once[i] = true;
+        self.shots += 1;
+        let update = max_norm(unshot) / self.e_norm;
+        self.history.push(update);
+        let (b, unshot, shots) = (&self.b, &self.unshot, self.shots);
+        record(&mut self.trace, self.opts.max_trace_steps, || Step::Shot {
             shot: shots,
             shooter: i,
             power,
             delta_b,
             b: b.clone(),
             unshot: unshot.clone(),
-            ambient: ambient(rho, area, &unshot),
+            ambient: ambient(rho, area, unshot),
         });
-        converged = update <= opts.tolerance;
+        self.converged = update <= self.opts.tolerance;
+        self.running()
     }
-    let amb = ambient(rho, area, &unshot);
-    let display = b
-        .iter()
-        .zip(rho)
-        .map(|(bj, r)| [0, 1, 2].map(|c| bj[c] + r[c] * amb[c]))
-        .collect();
-    let rho_max = rho
-        .iter()
-        .flat_map(|r| r.iter())
-        .fold(0.0f64, |m, x| m.max(*x));
-    let residual = if e_norm > 0.0 {
-        rho_max * max_norm(&unshot) / e_norm
-    } else {
-        0.0
-    };
-    let used = shot_once.iter().filter(|s| **s).count() as u64;
-    let message =
-        (!converged).then(|| not_converged(&history, opts.tolerance, opts.max_iterations));
-    Ok(Solution {
-        solver: "progressive",
-        b,
-        iterations: shots,
-        residual,
-        converged,
-        message,
-        history,
-        stats: SolveStats {
-            interactions,
-            rows_used: used,
-            rows_skipped: n as u64 - used,
-            ..SolveStats::default()
-        },
-        trace,
-        display: Some(display),
-    })
+
+    /// The solution so far, with the ambient term for display.
+    pub fn finish(self) -> Solution {
+        let (rho, area) = (self.rho, self.area);
+        let amb = ambient(rho, area, &self.unshot);
+        let display = self
+            .b
+            .iter()
+            .zip(rho)
+            .map(|(bj, r)| [0, 1, 2].map(|c| bj[c] + r[c] * amb[c]))
+            .collect();
+        let rho_max = rho
+            .iter()
+            .flat_map(|r| r.iter())
+            .fold(0.0f64, |m, x| m.max(*x));
+        let residual = if self.e_norm > 0.0 {
+            rho_max * max_norm(&self.unshot) / self.e_norm
+        } else {
+            0.0
+        };
+        let n = rho.len() as u64;
+        let used = self.shot_once.iter().filter(|s| **s).count() as u64;
+        let message = (!self.converged)
+            .then(|| not_converged(&self.history, self.opts.tolerance, self.opts.max_iterations));
+        Solution {
+            solver: "progressive",
+            b: self.b,
+            iterations: self.shots,
+            residual,
+            converged: self.converged,
+            message,
+            history: self.history,
+            stats: SolveStats {
+                interactions: self.interactions,
+                rows_used: used,
+                rows_skipped: n - used,
+                ..SolveStats::default()
+            },
+            trace: self.trace,
+            display: Some(display),
+        }
+    }
 }
