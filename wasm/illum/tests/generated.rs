@@ -5,7 +5,7 @@
 
 use illum::catalog::{self, catalog};
 use illum::raster::{gouraud, phong, profile};
-use illum::{image, light, measure, raster, scene, shading, spec};
+use illum::{image, light, measure, radiosity, raster, scene, shading, spec};
 use std::path::PathBuf;
 use ts_rs::{Config, TS};
 
@@ -45,6 +45,17 @@ fn typescript() -> String {
         catalog::GouraudRequest, catalog::NormalsRequest, catalog::ProfileRequest,
         catalog::LambertLight, catalog::HighlightLight, catalog::LightAnswer,
         catalog::TessellationRequest, catalog::MeshData,
+        radiosity::SolverKind, radiosity::form_factor::nusselt::Nusselt,
+        radiosity::form_factor::hemicube::HemicubeStats,
+        catalog::Problem, catalog::RadiosityScene, catalog::FormFactorKind, catalog::Orbit,
+        catalog::Interpolation, catalog::Shown, catalog::RadiosityView,
+        catalog::RadiositySceneStats, catalog::SolveRequest, catalog::SolveProgress,
+        catalog::SolveSummary, catalog::StepRecord, catalog::StepsTrace,
+        catalog::ConvergencePoint, catalog::HemicubeRequest, catalog::HemicubeStatsView,
+        catalog::FormFactorShare, catalog::MatrixRequest, catalog::MatrixStats,
+        catalog::FormFactorRequest, catalog::PlacedPatch, catalog::FormFactorAnswer,
+        catalog::MethodResult, catalog::PairGeometry, catalog::Polyline, catalog::PickRequest,
+        catalog::PickAnswer, catalog::LinksRequest, catalog::LinksAnswer, catalog::LinkLine,
     ];
     let mut out = String::from(
         "// Generated from the Rust types of the core by `cargo test -p illum --test generated`\n\

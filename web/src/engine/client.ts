@@ -63,6 +63,9 @@ export interface RenderOptions {
   /** Bands to split into: 'auto' (one per worker for large frames of scenes that support it). */
   bands?: number | 'auto';
   onProgress?: (done: number, total: number) => void;
+  /** Runs every band on the worker of this affinity, whose session holds what the scene needs
+   * (a solve advanced by `stepped` calls with the same affinity). */
+  affinity?: string;
 }
 
 /** Frames smaller than this many pixels are not worth splitting. */
@@ -142,7 +145,7 @@ export class Engine {
     let done = 0;
     const replies = await Promise.all(
       bands.map((rows) =>
-        this.submit(channel, generation, { kind: 'render', scene, params, width, height, rows: bands.length > 1 ? rows : undefined }).then((r) => {
+        this.submit(channel, generation, { kind: 'render', scene, params, width, height, rows: bands.length > 1 ? rows : undefined }, options.affinity).then((r) => {
           options.onProgress?.(++done, bands.length);
           return r as RenderReply;
         }),
@@ -165,10 +168,26 @@ export class Engine {
     };
   }
 
-  async trace<T = unknown>(channel: string, name: string, params: unknown): Promise<T> {
-    const r = await this.request(channel, { kind: 'trace', name, params });
+  /** Runs trace `name`; with an `affinity`, on the worker of that affinity (whose session holds
+   * what the trace builds on). */
+  async trace<T = unknown>(channel: string, name: string, params: unknown, affinity?: string): Promise<T> {
+    const r = await this.submit(channel, this.begin(channel), { kind: 'trace', name, params }, affinity);
     if (r.kind !== 'trace') throw new Error('engine: unexpected reply');
     return r.data as T;
+  }
+
+  /** Repeats trace `name` on one worker (the session keeps the work between requests) until a
+   * reply says `finished`; `onStep` sees every reply. A newer request on the channel stops it
+   * between requests, and the work done so far stays in that worker's session. */
+  async stepped<T extends { finished: boolean }>(channel: string, name: string, params: unknown, affinity: string, onStep?: (t: T) => void): Promise<T> {
+    const generation = this.begin(channel);
+    for (;;) {
+      const r = await this.submit(channel, generation, { kind: 'trace', name, params }, affinity);
+      if (r.kind !== 'trace') throw new Error('engine: unexpected reply');
+      const t = r.data as T;
+      onStep?.(t);
+      if (t.finished) return t;
+    }
   }
 
   /** Runs an experiment step by step on one worker (its run lives in that worker's session);

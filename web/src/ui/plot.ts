@@ -69,7 +69,18 @@ export class Plot {
       const range = typeof r === 'function' ? (_: uPlot, min: number, max: number) => r(min, max) : r;
       return { time: false, distr: a.log ? 3 : 1, ...(range ? { range } : {}) };
     };
-    const axis = (a: Axis): uPlot.Axis => ({ label: a.label, stroke: INK, grid: { stroke: GRID }, ticks: { stroke: GRID }, size: 40, labelSize: 14 });
+    // A log axis spanning many decades labels its small and large ticks as powers of ten (uPlot's
+    // fixed decimals would show 10⁻⁵ as 0).
+    const logLabel = (v: number) => (v !== 0 && (Math.abs(v) < 0.01 || Math.abs(v) >= 1e5) ? v.toExponential(0) : String(v));
+    const axis = (a: Axis): uPlot.Axis => ({
+      label: a.label,
+      stroke: INK,
+      grid: { stroke: GRID },
+      ticks: { stroke: GRID },
+      size: 40,
+      labelSize: 14,
+      ...(a.log ? { values: (_u: uPlot, splits: number[]) => splits.map(logLabel) } : {}),
+    });
     this.u = new uPlot(
       {
         ...this.size(),

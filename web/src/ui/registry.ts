@@ -27,4 +27,10 @@ export const registry: Record<string, () => Promise<{ mount: MountFn }>> = {
   'phong-normals': () => import('../widgets/phong-normals'),
   'gouraud-stepper': () => import('../widgets/gouraud-stepper'),
   'mach-bands': () => import('../widgets/mach-bands'),
+  'radiosity-scene': () => import('../widgets/radiosity-scene'),
+  'form-factor': () => import('../widgets/form-factor'),
+  'hemicube': () => import('../widgets/hemicube'),
+  'radiosity-matrix': () => import('../widgets/radiosity-matrix'),
+  'gather-vs-shoot': () => import('../widgets/gather-vs-shoot'),
+  'radiosity-aspects': () => import('../widgets/radiosity-aspects'),
 };

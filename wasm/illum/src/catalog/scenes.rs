@@ -56,7 +56,7 @@ pub(super) fn all() -> Vec<SceneEntry> {
     ]
 }
 
-fn stats_value(s: &impl Serialize) -> Result<Value, Error> {
+pub(super) fn stats_value(s: &impl Serialize) -> Result<Value, Error> {
     serde_json::to_value(s).map_err(|e| Error::Invalid(e.to_string()))
 }
 
@@ -88,7 +88,10 @@ pub struct PolygonStats {
 }
 
 /// A renderer for `screen` kept in the session, so that frame after frame reuses its buffers.
-fn renderer_for(session: &mut Session, screen: &Screen) -> Result<Rc<RefCell<Renderer>>, Error> {
+pub(super) fn renderer_for(
+    session: &mut Session,
+    screen: &Screen,
+) -> Result<Rc<RefCell<Renderer>>, Error> {
     let rows = screen.rows()?;
     let key = format!(
         "renderer:{}x{}:{}-{}",

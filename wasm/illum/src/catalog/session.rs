@@ -79,6 +79,17 @@ impl Session {
         Ok(t)
     }
 
+    /// The thing stored under `key`, if there is one of type `T` (counted as reused): for a
+    /// build that needs the session itself, which [`Session::cached`]'s closure cannot borrow.
+    pub fn peek<T: 'static>(&mut self, key: &str) -> Option<Rc<T>> {
+        let pos = self.store.iter().position(|(k, _)| k == key)?;
+        let t = self.store[pos].1.clone().downcast::<T>().ok()?;
+        let entry = self.store.remove(pos);
+        self.store.push(entry);
+        self.used.reused += 1;
+        Some(t)
+    }
+
     /// Forgets everything built.
     pub fn clear(&mut self) {
         self.store.clear();

@@ -13,7 +13,7 @@ use crate::error::Error;
 use serde::{Deserialize, Serialize};
 
 /// The solvers, as the CLI and the JSON parameters name them.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, ts_rs::TS)]
 #[serde(rename_all = "kebab-case")]
 pub enum SolverKind {
     Direct,
@@ -257,7 +257,7 @@ pub fn run(scene: &Scene, params: &Params) -> Result<Run, Error> {
             params
                 .solve
                 .reject_bounces("progressive", "shoots one patch at a time, mixing bounces")?;
-            let mut rows = progressive::HemicubeRows::new(&patches, resolution, hemicubes)
+            let mut rows = progressive::HemicubeRows::new(patches.clone(), resolution, hemicubes)
                 .map_err(|e| form_factor::prefix("form_factors", e))?;
             let rho: Vec<Rgb> = elements.elements.iter().map(|e| e.rho).collect();
             let emission: Vec<Rgb> = elements.elements.iter().map(|e| e.emission).collect();

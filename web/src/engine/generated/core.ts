@@ -397,3 +397,385 @@ point: [number, number, number] | null, normal: [number, number, number] | null,
 export type TessellationRequest = { scene: PolygonScene, };
 
 export type MeshData = { positions: Array<number>, normals: Array<number>, indices: Array<number>, };
+
+export type SolverKind = "direct" | "jacobi" | "gauss-seidel" | "progressive" | "hierarchical" | "stochastic";
+
+export type Nusselt = { 
+/**
+ * The outline on the unit hemisphere: unit vectors `(t₁, t₂, n)` components, in order.
+ */
+hemisphere: Array<[number, number, number]>, 
+/**
+ * The outline projected down onto the unit circle: `(t₁, t₂)` components.
+ */
+disc: Array<[number, number]>, 
+/**
+ * The disc's covered area over `π` (shoelace formula on the sampled outline).
+ */
+covered_fraction: number, 
+/**
+ * The exact point-to-polygon form factor (Lambert's contour integral) of the same outline.
+ */
+exact: number, 
+/**
+ * The target's front faces away from the point: it is projected all the same, but a patch
+ * seen from behind receives nothing (its form factor is 0).
+ */
+faces_away: boolean, };
+
+export type HemicubeStats = { hemicubes: number, 
+/**
+ * Targets projected onto at least one face.
+ */
+targets_drawn: number, 
+/**
+ * Skipped: every vertex at or below the source's tangent plane (cannot be seen).
+ */
+below_horizon: number, 
+/**
+ * Skipped: the hemicube's centre lies in the target's plane (seen edge-on, covers no pixel).
+ */
+edge_on: number, 
+/**
+ * Drawn but seen from behind: they hide what lies beyond them but receive nothing.
+ */
+back_facing: number, 
+/**
+ * (target, face) pairs skipped because the target lies outside one plane of the face's
+ * frustum.
+ */
+face_culled: number, 
+/**
+ * Triangles cut by a face's near plane.
+ */
+near_clipped: number, 
+/**
+ * Pixel centres covered (before the depth test).
+ */
+fragments: number, depth_rejected: number, };
+
+export type RadiosityProblem = { scene: RadiosityScene, 
+/**
+ * Cornell box: with its two blocks.
+ */
+blocks: boolean, 
+/**
+ * Cornell box: the light's emission times this.
+ */
+light: number, 
+/**
+ * Furnace: every face's reflectance and emission.
+ */
+rho: number, emission: number, 
+/**
+ * Each scene patch into `subdivide × subdivide` elements (hierarchical radiosity refines by
+ * its own oracle instead).
+ */
+subdivide: number, solver: SolverKind, form_factors: FormFactorKind, 
+/**
+ * Hemicube pixels per side of the top face.
+ */
+resolution: number, 
+/**
+ * Monte Carlo samples per pair.
+ */
+samples: number, 
+/**
+ * Stochastic radiosity: rays per iteration.
+ */
+rays: number, 
+/**
+ * Hierarchical radiosity: the form-factor oracle's ε.
+ */
+epsilon: number, seed: number, 
+/**
+ * Stop after this many bounces (Jacobi, hierarchical, stochastic).
+ */
+bounces: number | null, tolerance: number, };
+
+export type RadiosityScene = "cornell" | "furnace";
+
+export type FormFactorKind = "analytic" | "hemicube" | "montecarlo";
+
+export type Orbit = { yaw: number, pitch: number, zoom: number, };
+
+export type Interpolation = "gouraud" | "flat";
+
+export type Shown = "radiosity" | "unshot" | "reflectance";
+
+export type RadiosityView = { solve: RadiosityProblem, view: Orbit, show: Shown, interpolation: Interpolation, 
+/**
+ * Draw the element mesh.
+ */
+mesh: boolean, 
+/**
+ * Display value `(exposure · B)^(1/2.2)`.
+ */
+exposure: number, 
+/**
+ * The state after this step of the solver's trace (`radiosity-steps`), instead of the
+ * solution.
+ */
+step: number | null, 
+/**
+ * With a shooting step: show `B + ρ·ambient`, the unshot light as an ambient term.
+ */
+ambient: boolean, 
+/**
+ * Outline this element (a shooting step outlines its shooter when none is given).
+ */
+highlight: number | null, };
+
+export type RadiositySceneStats = { elements: number, triangles: number, show: Shown, 
+/**
+ * The solve behind the picture (none for a step or the reflectances).
+ */
+summary: SolveSummary | null, 
+/**
+ * The step shown.
+ */
+step: StepRecord | null, highlight: number | null, 
+/**
+ * The largest radiosity shown, per channel.
+ */
+max: [number, number, number], work: RasterStats, };
+
+export type SolveRequest = { solve: RadiosityProblem, 
+/**
+ * Work per request, in milliseconds.
+ */
+budget_ms: number, };
+
+export type SolveProgress = { 
+/**
+ * `form factors`, `shooting`, `solving` or `done`.
+ */
+phase: string, done: number, total: number, finished: boolean, 
+/**
+ * Once finished: what the solve did.
+ */
+summary: SolveSummary | null, };
+
+export type SolveSummary = { solver: string, elements: number, iterations: number, residual: number, converged: boolean, message: string | null, form_factor_seconds: number, 
+/**
+ * The matrix was computed for another solver of the same geometry and reused.
+ */
+form_factors_reused: boolean, solve_seconds: number, 
+/**
+ * How the form factors were computed, and why none were where none were.
+ */
+form_factors: string | null, form_factors_skipped: string | null, 
+/**
+ * Hemicube rows computed (progressive refinement with rows on demand).
+ */
+rows_used: number, 
+/**
+ * Hierarchical radiosity: links between the quadtrees' nodes.
+ */
+links: number | null, };
+
+export type StepRecord = { 
+/**
+ * 0 is the start (`B = E`).
+ */
+k: number, 
+/**
+ * Sweeps, shots or bounces done.
+ */
+iterations: number, 
+/**
+ * From the scene: the matrix (for solvers that need it) and the steps so far.
+ */
+seconds: number, 
+/**
+ * `‖B − B_direct‖₂ / ‖B_direct‖₂` over the elements and channels (`B_direct` with analytic
+ * form factors).
+ */
+error: number, 
+/**
+ * The step's update relative to `‖E‖∞` (the largest unshot `ΔB` for shooting).
+ */
+update: number, shooter: number | null, shooter_surface: string | null, 
+/**
+ * The shooter's unshot power `A_i ΔB_i` (summed over the channels) and the `ΔB_i` it shot.
+ */
+power: number | null, delta_b: [number, number, number] | null, 
+/**
+ * `Σ_j A_j ΔB_j` left after the step.
+ */
+unshot_power: number | null, };
+
+export type StepsTrace = { solver: string, elements: number, 
+/**
+ * The recorded steps, step 0 first.
+ */
+steps: Array<StepRecord>, 
+/**
+ * Every iteration's error against time (log-spaced when there are many).
+ */
+curve: Array<ConvergencePoint>, iterations: number, converged: boolean, 
+/**
+ * Steps run beyond the recorded ones.
+ */
+unrecorded: number, matrix_seconds: number, direct_seconds: number, 
+/**
+ * Where this solver's clock starts: the matrix's time, or 0 for solvers without one.
+ */
+offset_seconds: number, 
+/**
+ * How the step times were measured.
+ */
+timing: string, };
+
+export type ConvergencePoint = { iterations: number, seconds: number, error: number, };
+
+export type HemicubeRequest = { 
+/**
+ * The scene and its subdivision (the other fields do not matter here).
+ */
+solve: RadiosityProblem, 
+/**
+ * The element whose hemicube is shown.
+ */
+patch: number, 
+/**
+ * Pixels per side of the top face (even).
+ */
+resolution: number, };
+
+export type HemicubeStatsView = { patch: number, surface: string, elements: number, resolution: number, area: number, centroid: [number, number, number], normal: [number, number, number], 
+/**
+ * `Σ_j F_ij`: 1 in a closed scene, less where the hemicube sees out of the open box.
+ */
+row_sum: number, 
+/**
+ * `F_ij` summed over each surface's elements.
+ */
+per_surface: Array<FormFactorShare>, 
+/**
+ * The largest `F_ij`.
+ */
+top: Array<FormFactorShare>, back_facing: number, 
+/**
+ * Each surface's colour in the item buffer (display values in [0, 1]).
+ */
+palette: Array<[number, number, number]>, work: HemicubeStats, };
+
+export type FormFactorShare = { element: number, surface: string, form_factor: number, };
+
+export type MatrixRequest = { solve: RadiosityProblem, 
+/**
+ * 0 red, 1 green, 2 blue.
+ */
+channel: number, row: number, column: number, };
+
+export type MatrixStats = { n: number, channel: number, 
+/**
+ * The surface of each patch (row).
+ */
+names: Array<string>, areas: Array<number>, rho: Array<number>, e: Array<number>, 
+/**
+ * The solution `B` of this channel (Gaussian elimination).
+ */
+b: Array<number>, 
+/**
+ * `I − ρF`, row-major.
+ */
+matrix: Array<number>, 
+/**
+ * `Σ_j F_ij` per row.
+ */
+row_sums: Array<number>, row: number, column: number, 
+/**
+ * For the selected row `i`: `Σ_j F_ij B_j` (what patch `i` gathers) and `((I − ρF) B)_i`,
+ * which is `E_i` up to rounding.
+ */
+gathered: number, lhs: number, 
+/**
+ * `F_ij` and `F_ji` of the selected cell, and `A_i F_ij − A_j F_ji` (reciprocity).
+ */
+f_ij: number, f_ji: number, reciprocity: number, };
+
+export type FormFactorRequest = { 
+/**
+ * The source patch `i`: a `width × height` rectangle in the plane z = 0, centred at the
+ * origin, facing up.
+ */
+source_width: number, source_height: number, target: PlacedPatch, resolution: number, hemicubes: number, samples: number, seed: number, 
+/**
+ * Samples per edge of the projected outlines.
+ */
+per_edge: number, 
+/**
+ * The picture: its camera orbit and size in pixels.
+ */
+view: Orbit, width: number, height: number, };
+
+export type PlacedPatch = { centre: [number, number, number], tilt: number, turn: number, width: number, height: number, };
+
+export type FormFactorAnswer = { 
+/**
+ * The patches as `illum formfactor --from` and `--to` read them.
+ */
+from: string, to: string, analytic: MethodResult, hemicube: MethodResult, montecarlo: MethodResult, 
+/**
+ * The slides' `cos φ_i cos φ_j A_j / (π r²)` at the centroids.
+ */
+small_patch: MethodResult, 
+/**
+ * `F_ji = F_ij A_i / A_j` (reciprocity).
+ */
+reciprocal: number, geometry: PairGeometry, 
+/**
+ * Seen from the source's centre.
+ */
+nusselt: Nusselt, lines: Array<Polyline>, };
+
+export type MethodResult = { form_factor: number, 
+/**
+ * Mean seconds of one evaluation (repeated until a few milliseconds have passed).
+ */
+seconds: number, 
+/**
+ * `|F − F_analytic|`.
+ */
+error: number, 
+/**
+ * Monte Carlo: the estimate's standard error.
+ */
+standard_error: number | null, };
+
+export type PairGeometry = { r: number, phi_i_deg: number, phi_j_deg: number, area_i: number, area_j: number, };
+
+export type Polyline = { 
+/**
+ * `source`, `target`, `hemisphere`, `on-hemisphere`, `on-disc`, `ray`, `drop`, `normal`,
+ * `centres`.
+ */
+kind: string, points: Array<[number, number]>, closed: boolean, };
+
+export type PickRequest = { solve: RadiosityProblem, view: Orbit, width: number, height: number, x: number, y: number, };
+
+export type PickAnswer = { element: number | null, surface: string | null, elements: number, };
+
+export type LinksRequest = { solve: RadiosityProblem, view: Orbit, width: number, height: number, receiver: string, max_links: number, };
+
+export type LinksAnswer = { lines: Array<LinkLine>, 
+/**
+ * Links of the receiver, and of the whole hierarchy.
+ */
+receiver_links: number, links: number, leaves: number, 
+/**
+ * The `leaves²` interactions a uniform mesh of the same leaves would need.
+ */
+uniform_interactions: number, 
+/**
+ * The scene's surfaces (the receivers to choose from).
+ */
+surfaces: Array<string>, };
+
+export type LinkLine = { from: [number, number], to: [number, number], 
+/**
+ * The deeper of the two nodes' levels (0: a whole scene patch).
+ */
+level: number, form_factor: number, };

@@ -159,7 +159,7 @@ impl DeltaFormFactors {
 }
 
 /// The work one hemicube did, by kind (skipped work with its reason in the field's doc).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, ts_rs::TS)]
 pub struct HemicubeStats {
     pub hemicubes: u64,
     /// Targets projected onto at least one face.
@@ -456,6 +456,39 @@ impl Hemicube {
     }
 }
 
+/// The face (in [`FACE_NAMES`] order) and the pixel (row-major index into that face's item
+/// buffer) that a direction `d` in the patch's frame (tangent, tangent, normal) falls into on a
+/// hemicube of `resolution`; `None` at or below the horizon or for a non-finite direction. The
+/// face is the one whose axis has the largest component of `d` (the top face on ties), the pixel
+/// is where the face's projection puts `d`, as [`Hemicube::render`] rasterizes.
+pub fn pixel_of(resolution: u32, d: DVec3) -> Option<(usize, usize)> {
+    if d.z.is_nan() || d.z <= 0.0 || !d.is_finite() {
+        return None;
+    }
+    let face = if d.z >= d.x.abs() && d.z >= d.y.abs() {
+        0
+    } else if d.x.abs() >= d.y.abs() {
+        if d.x > 0.0 {
+            1
+        } else {
+            2
+        }
+    } else if d.y > 0.0 {
+        3
+    } else {
+        4
+    };
+    let (axis, ex, ey) = face_frame(face);
+    let a = d.dot(axis);
+    let (sx, sy) = (d.dot(ex) / a, d.dot(ey) / a);
+    let res = resolution.max(2) as f64;
+    let w = resolution.max(2) as i64;
+    let h = if face == 0 { w } else { w / 2 };
+    let col = (((sx + 1.0) * 0.5 * res).floor() as i64).clamp(0, w - 1);
+    let row = (((1.0 - sy) * 0.5 * res).floor() as i64).clamp(0, h - 1);
+    Some((face, (row * w + col) as usize))
+}
+
 /// The hemicube row `F_ij` from `source` to every target (`skip` = the source's own index in
 /// `targets`, if it is there): `K × K` hemicubes at the centroids of the source's `K × K`
 /// subdivision, weighted by their areas. The cube's frame follows the source's `u` edge.
@@ -499,6 +532,39 @@ pub fn patch_to_patch(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_direction_finds_the_pixel_that_renders_it() {
+        // A small target around the direction of one pixel centre of each face is drawn into
+        // exactly that pixel, and pixel_of names it.
+        let res = 16u32;
+        let mut cube = Hemicube::new(res).unwrap();
+        for (face, row, col) in [(0, 3, 11), (1, 2, 5), (2, 6, 0), (3, 0, 15), (4, 7, 8)] {
+            let (axis, ex, ey) = face_frame(face);
+            let sx = 2.0 * (col as f64 + 0.5) / res as f64 - 1.0;
+            let sy = 1.0 - 2.0 * (row as f64 + 0.5) / res as f64;
+            let d = axis + sx * ex + sy * ey;
+            let size = 0.3 * 2.0 / res as f64 * 10.0;
+            let (a, b) = d.normalize().any_orthonormal_pair();
+            let c = 10.0 * d;
+            let t = Patch::parallelogram(c - 0.5 * size * (a + b), a * size, b * size);
+            cube.render(DVec3::ZERO, DVec3::Z, DVec3::X, &[t], None);
+            let seen: Vec<(usize, usize)> = cube
+                .view(1)
+                .faces
+                .iter()
+                .enumerate()
+                .flat_map(|(f, v)| {
+                    let hits: Vec<usize> = (0..v.item.len()).filter(|&i| v.item[i] == 0).collect();
+                    hits.into_iter().map(move |i| (f, i))
+                })
+                .collect();
+            let want = (face, (row * res + col) as usize);
+            assert_eq!(seen, vec![want], "face {face}");
+            assert_eq!(pixel_of(res, d), Some(want), "face {face}");
+        }
+        assert_eq!(pixel_of(res, DVec3::new(1.0, 0.0, -0.1)), None);
+    }
 
     #[test]
     fn delta_form_factors_sum_to_one() {

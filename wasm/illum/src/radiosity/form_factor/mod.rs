@@ -312,18 +312,34 @@ impl MatrixJob {
     /// The whole matrix (computing the rows still missing).
     pub fn finish(mut self) -> FormFactors {
         self.step(usize::MAX);
-        if let Some(cube) = &self.cube {
-            let h = cube.stats;
-            self.stats.pairs_evaluated = h.targets_drawn;
-            self.stats.pairs_facing_away = h.below_horizon;
-            self.stats.pairs_coplanar = h.edge_on;
-            self.stats.hemicube = Some(h);
-        }
+        let stats = self.final_stats();
         FormFactors {
             n: self.rows(),
             f: self.f,
-            stats: self.stats,
+            stats,
         }
+    }
+
+    /// A copy of the matrix once every row is done (the job stays, e.g. in a cache shared by
+    /// several solvers); `None` before.
+    pub fn form_factors(&self) -> Option<FormFactors> {
+        self.is_done().then(|| FormFactors {
+            n: self.rows(),
+            f: self.f.clone(),
+            stats: self.final_stats(),
+        })
+    }
+
+    fn final_stats(&self) -> FormFactorStats {
+        let mut stats = self.stats.clone();
+        if let Some(cube) = &self.cube {
+            let h = cube.stats;
+            stats.pairs_evaluated = h.targets_drawn;
+            stats.pairs_facing_away = h.below_horizon;
+            stats.pairs_coplanar = h.edge_on;
+            stats.hemicube = Some(h);
+        }
+        stats
     }
 
     /// Row `i`: `F_ij` for every `j`.

@@ -21,7 +21,7 @@ pub const MAX_PER_EDGE: usize = 1024;
 
 /// Both projections of a polygon seen from one point, in the point's frame (tangent `t₁`,
 /// `t₂ = n × t₁`, normal `n`).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
 pub struct Nusselt {
     /// The outline on the unit hemisphere: unit vectors `(t₁, t₂, n)` components, in order.
     pub hemisphere: Vec<[f64; 3]>,

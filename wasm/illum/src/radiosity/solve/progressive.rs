@@ -49,37 +49,37 @@ impl Rows for DenseRows<'_> {
 }
 
 /// Hemicube rows computed when a patch first shoots and kept for its later shots.
-pub struct HemicubeRows<'a> {
-    pub patches: &'a [Patch],
+pub struct HemicubeRows {
+    pub patches: Vec<Patch>,
     pub hemicubes: u32,
     pub cube: Hemicube,
     cache: Vec<Option<Vec<f64>>>,
     computed: u64,
 }
 
-impl<'a> HemicubeRows<'a> {
+impl HemicubeRows {
     pub fn new(
-        patches: &'a [Patch],
+        patches: Vec<Patch>,
         resolution: u32,
         hemicubes: u32,
-    ) -> Result<HemicubeRows<'a>, Error> {
+    ) -> Result<HemicubeRows, Error> {
         Ok(HemicubeRows {
-            patches,
             hemicubes,
             cube: Hemicube::new(resolution)?,
             cache: vec![None; patches.len()],
+            patches,
             computed: 0,
         })
     }
 }
 
-impl Rows for HemicubeRows<'_> {
+impl Rows for HemicubeRows {
     fn row(&mut self, i: usize) -> &[f64] {
         if self.cache[i].is_none() {
             self.computed += 1;
             self.cache[i] = Some(hemicube::row(
                 &self.patches[i],
-                self.patches,
+                &self.patches,
                 Some(i),
                 self.hemicubes,
                 &mut self.cube,
@@ -142,9 +142,9 @@ pub fn shoot(
 /// steps (`B`, the unshot `ΔB`), so that a caller can show or time each step, or pause between
 /// shots. [`shoot`] runs it to the end.
 #[derive(Debug, Clone)]
-pub struct Shooter<'a> {
-    rho: &'a [Rgb],
-    area: &'a [f64],
+pub struct Shooter {
+    rho: Vec<Rgb>,
+    area: Vec<f64>,
     opts: SolveOptions,
     e_norm: f64,
     /// `B_j` so far.
@@ -159,13 +159,13 @@ pub struct Shooter<'a> {
     converged: bool,
 }
 
-impl<'a> Shooter<'a> {
+impl Shooter {
     /// Initially `ΔB_i = B_i = E_i`.
-    pub fn new(rho: &'a [Rgb], emission: &[Rgb], area: &'a [f64], opts: &SolveOptions) -> Self {
+    pub fn new(rho: &[Rgb], emission: &[Rgb], area: &[f64], opts: &SolveOptions) -> Self {
         let e_norm = max_norm(emission);
         Shooter {
-            rho,
-            area,
+            rho: rho.to_vec(),
+            area: area.to_vec(),
             opts: *opts,
             e_norm,
             b: emission.to_vec(),
@@ -184,6 +184,11 @@ impl<'a> Shooter<'a> {
         self.shots
     }
 
+    /// Products `F_ij · ΔB_i` done so far (one per receiver of each shot).
+    pub fn interactions(&self) -> u64 {
+        self.interactions
+    }
+
     /// Whether another shot would run (not converged, shots left).
     pub fn running(&self) -> bool {
         !self.converged && self.shots < self.opts.max_iterations
@@ -194,7 +199,7 @@ impl<'a> Shooter<'a> {
         if !self.running() {
             return false;
         }
-        let (rho, area, n) = (self.rho, self.area, self.rho.len());
+        let (rho, area, n) = (&self.rho, &self.area, self.rho.len());
         let unshot = &mut self.unshot;
         // select patch i with highest A_i · ΔB_i (the channels' sum: the patch's total unshot power)
         let (i, power) = (0..n)
@@ -238,7 +243,7 @@ impl<'a> Shooter<'a> {
 
     /// The solution so far, with the ambient term for display.
     pub fn finish(self) -> Solution {
-        let (rho, area) = (self.rho, self.area);
+        let (rho, area) = (&self.rho, &self.area);
         let amb = ambient(rho, area, &self.unshot);
         let display = self
             .b
