@@ -85,6 +85,66 @@ const cases: Case[] = [
     after: (root) => slider(root, 'i2', '0.7'),
     recovered: (s) => s.tri[1].i === 0.7,
   },
+  {
+    widget: 'radiosity-scene',
+    slide: 70,
+    canvas: 'canvas[data-role=image]',
+    first: (root) => root.locator('input[data-param=mesh]').check(),
+    landed: (s) => s.mesh === true,
+    second: (root) => slider(root, 'exposure', '1.5'),
+    after: (root) => slider(root, 'exposure', '0.5'),
+    recovered: (s) => s.exposure === 0.5,
+  },
+  {
+    widget: 'form-factor',
+    slide: 80,
+    canvas: 'canvas[data-role=diagram]',
+    first: (root) => slider(root, 'z', '1.3'),
+    landed: (s) => s.z === 1.3,
+    second: (root) => slider(root, 'tilt', '50'),
+    after: (root) => slider(root, 'tilt', '10'),
+    recovered: (s) => s.tilt === 10,
+  },
+  {
+    widget: 'hemicube',
+    slide: 85,
+    canvas: 'canvas[data-role=items]',
+    first: async (root) => void (await root.locator('select[data-param=resolution]').selectOption('16')),
+    landed: (s) => s.resolution === 16,
+    second: (root) => slider(root, 'patch', '30'),
+    after: (root) => slider(root, 'patch', '12'),
+    recovered: (s) => s.patch === 12,
+  },
+  {
+    widget: 'radiosity-matrix',
+    slide: 78,
+    canvas: 'canvas[data-role=matrix]',
+    first: async (root) => void (await root.locator('select[data-param=channel]').selectOption('1')),
+    landed: (s) => s.channel === 1,
+    second: (root) => slider(root, 'row', '7'),
+    after: (root) => slider(root, 'column', '9'),
+    recovered: (s) => s.column === 9,
+  },
+  {
+    widget: 'gather-vs-shoot',
+    slide: 90,
+    canvas: 'canvas[data-role=image]',
+    first: (root) => root.locator('button[data-role=forward]').click(),
+    landed: (s) => s.step === 4,
+    second: (root) => root.locator('input[data-param=mesh]').uncheck(),
+    after: (root) => root.locator('button[data-role=first]').click(),
+    recovered: (s) => s.step === 0 && s.mesh === false,
+  },
+  {
+    widget: 'radiosity-aspects',
+    slide: 96,
+    canvas: 'canvas[data-role=image]',
+    first: async (root) => void (await root.locator('select[data-param=rays]').selectOption('4000')),
+    landed: (s) => s.rays === 4000,
+    second: (root) => root.locator('button[data-param=reroll]').click(),
+    after: (root) => slider(root, 'epsilon', '0.1'),
+    recovered: (s) => s.epsilon === 0.1,
+  },
 ];
 
 const state = async (root: Locator) => JSON.parse((await root.getAttribute('data-state')) ?? 'null');
@@ -147,7 +207,11 @@ test('after a panic every widget kind starts afresh on its slide', async ({ page
   await page.goto('./#/10');
   await expect(page.locator('[data-widget=lambert-sphere]')).toHaveAttribute('data-ready', 'true');
   await page.evaluate(() => (window as any).illum.testPanic('boom'));
-  for (const [n, id] of [[22, 'shading-compare'], [26, 'gouraud-stepper'], [29, 'mach-bands'], [33, 'phong-normals'], [34, 'gouraud-highlight']] as const) {
+  const kinds = [
+    [22, 'shading-compare'], [26, 'gouraud-stepper'], [29, 'mach-bands'], [33, 'phong-normals'], [34, 'gouraud-highlight'],
+    [70, 'radiosity-scene'], [80, 'form-factor'], [85, 'hemicube'], [78, 'radiosity-matrix'], [90, 'gather-vs-shoot'], [96, 'radiosity-aspects'],
+  ] as const;
+  for (const [n, id] of kinds) {
     await page.goto(`./#/${n}`);
     const root = page.locator(`[data-widget=${id}]`);
     await expect(root).toHaveAttribute('data-ready', 'true');

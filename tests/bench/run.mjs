@@ -196,6 +196,74 @@ try {
   }, { frames: Math.max(20, FRAMES / 4) });
   figures.shading_compare_teapot_256 = summary(compare);
   say(`shading-compare teapot 256×256 (exact + 3 methods, 6 images): ${fmt(figures.shading_compare_teapot_256)} requests`);
+
+  // 5. Radiosity: the Cornell box at 1,029 and 4,116 elements (subdivisions 7 and 14 of its 21
+  //    patches), solved in one worker as the radiosity widgets solve it (the stepped solve, the
+  //    matrix kept for every solver of one geometry): form-factor and solve times per solver,
+  //    and progressive refinement to 1 % relative error against the direct solution.
+  await page.goto(`${base}#/1`);
+  await page.waitForFunction(() => window.illum?.engine);
+  figures.radiosity_cornell = await page.evaluate(async () => {
+    const engine = window.illum.engine;
+    const affinity = 'bench-radiosity';
+    const solve = async (problem) => {
+      const t0 = performance.now();
+      const p = await engine.stepped('bench-radiosity', 'radiosity-solve', { solve: problem, budget_ms: 500 }, affinity);
+      return { ...p.summary, wall_s: (performance.now() - t0) / 1e3 };
+    };
+    const r3 = (v) => Math.round(v * 1000) / 1000;
+    const out = {};
+    for (const subdivide of [7, 14]) {
+      const level = { elements: 0, form_factors_s: {}, solve_s: {}, iterations: {} };
+      const solvers = ['gauss-seidel', 'jacobi', 'progressive', ...(subdivide <= 7 ? ['direct'] : [])];
+      for (const solver of solvers) {
+        const s = await solve({ subdivide, solver });
+        level.elements = s.elements;
+        if (!s.form_factors_reused) level.form_factors_s.analytic = r3(s.form_factor_seconds);
+        level.solve_s[solver] = r3(s.solve_seconds);
+        level.iterations[solver] = s.iterations;
+      }
+      if (subdivide <= 7) {
+        const h = await solve({ subdivide, solver: 'gauss-seidel', form_factors: 'hemicube', resolution: 32 });
+        level.form_factors_s.hemicube_32 = r3(h.form_factor_seconds);
+      }
+      // Shooting with hemicube rows on demand: no matrix, every row computed when its patch shoots.
+      const p = await solve({ subdivide, solver: 'progressive', form_factors: 'hemicube', resolution: 32 });
+      level.solve_s['progressive-hemicube-on-demand'] = r3(p.solve_seconds);
+      level.iterations['progressive-hemicube-on-demand'] = p.iterations;
+      level.rows_computed = p.rows_used;
+      const st = await solve({ subdivide, solver: 'stochastic' });
+      level.solve_s.stochastic = r3(st.solve_seconds);
+      level.iterations.stochastic = st.iterations;
+      out[String(level.elements)] = level;
+    }
+    const hier = await solve({ solver: 'hierarchical' });
+    out.hierarchical = { leaves: hier.elements, links: hier.links, solve_s: r3(hier.solve_seconds), iterations: hier.iterations };
+    // Progressive refinement to 1 % at 1,029 elements: from the precomputed matrix (the solve
+    // alone) and with hemicube rows on demand (everything from the scene).
+    const toOnePercent = async (problem) => {
+      const t = await engine.trace('bench-radiosity', 'radiosity-steps', problem, affinity);
+      const hit = t.curve.find((p) => p.iterations > 0 && p.error <= 0.01);
+      return hit ? { seconds: r3(hit.seconds - t.offset_seconds), shots: hit.iterations, error: hit.error } : { seconds: null, shots: null, plateau: t.curve[t.curve.length - 1].error };
+    };
+    out.progressive_to_1_percent_1029 = {
+      from_matrix: await toOnePercent({ subdivide: 7, solver: 'progressive' }),
+      hemicube_rows_on_demand: await toOnePercent({ subdivide: 7, solver: 'progressive', form_factors: 'hemicube', resolution: 32 }),
+      goal_s: 1,
+    };
+    return out;
+  });
+  for (const [k, v] of Object.entries(figures.radiosity_cornell)) {
+    if (!('solve_s' in v) || !('form_factors_s' in v)) continue;
+    const solves = Object.entries(v.solve_s).map(([s, t]) => `${s} ${t} s (${v.iterations[s]} it.)`).join(', ');
+    const ff = Object.entries(v.form_factors_s).map(([m, t]) => `${m} ${t} s`).join(', ');
+    say(`radiosity, Cornell box ${k} elements: form factors ${ff}; solves ${solves}`);
+  }
+  const h = figures.radiosity_cornell.hierarchical;
+  say(`radiosity, hierarchical (ε = 0.02): ${h.leaves} leaves, ${h.links} links, ${h.solve_s} s`);
+  const pr = figures.radiosity_cornell.progressive_to_1_percent_1029;
+  const fmt1 = (x) => (x.seconds === null ? `not reached (plateau ${x.plateau})` : `${x.seconds} s, ${x.shots} shots`);
+  say(`radiosity, progressive refinement to 1 % at 1,029 elements: from the matrix ${fmt1(pr.from_matrix)}; with hemicube rows on demand ${fmt1(pr.hemicube_rows_on_demand)} (goal ≤ 1 s)`);
 } finally {
   await browser.close();
   server.kill();

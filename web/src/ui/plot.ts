@@ -71,7 +71,7 @@ export class Plot {
     };
     // A log axis spanning many decades labels its small and large ticks as powers of ten (uPlot's
     // fixed decimals would show 10⁻⁵ as 0).
-    const logLabel = (v: number) => (v !== 0 && (Math.abs(v) < 0.01 || Math.abs(v) >= 1e5) ? v.toExponential(0) : String(v));
+    const logLabel = (v: number | null) => (v === null ? '' : v !== 0 && (Math.abs(v) < 0.01 || Math.abs(v) >= 1e5) ? v.toExponential(0) : String(v));
     const axis = (a: Axis): uPlot.Axis => ({
       label: a.label,
       stroke: INK,
@@ -79,7 +79,7 @@ export class Plot {
       ticks: { stroke: GRID },
       size: 40,
       labelSize: 14,
-      ...(a.log ? { values: (_u: uPlot, splits: number[]) => splits.map(logLabel) } : {}),
+      ...(a.log ? { values: (_u: uPlot, splits: (number | null)[]) => splits.map(logLabel) } : {}),
     });
     this.u = new uPlot(
       {

@@ -55,7 +55,19 @@ impl Params for HemicubeRequest {
             resolution: self.resolution,
             hemicubes: 1,
         }
-        .validate()
+        .validate()?;
+        let n = self.solve.scene()?.elements(self.solve.subdivide)?.len();
+        if self.patch as usize >= n {
+            return Err(Error::param(
+                "patch",
+                format!(
+                    "must be an element of the scene, 0 ..= {}, got {}",
+                    n - 1,
+                    self.patch
+                ),
+            ));
+        }
+        Ok(())
     }
 }
 

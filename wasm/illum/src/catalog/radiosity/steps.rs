@@ -373,6 +373,8 @@ fn shots(session: &Session, problem: &Problem, r: &Reference) -> Result<Steps, E
     };
     let mut shooter = Shooter::new(&sys.rho, &sys.emission, &sys.area, &opts);
     let mut rec = Recorder::new(r);
+    // Initially ΔB = B = E: everything is still to be shot.
+    rec.states[0].unshot = Some(sys.emission.clone());
     // (shot, clock seconds, products so far, error)
     let mut marks: Vec<(u32, f64, u64, f64)> = Vec::new();
     let t0 = session.now();

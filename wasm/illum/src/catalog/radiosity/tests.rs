@@ -175,6 +175,13 @@ fn the_steps_are_the_solvers_own() {
         assert_eq!(shots.states[k].shooter, Some(best), "shot {k}");
     }
     // The picture after a shot outlines its shooter and shows its unshot radiosity.
+    let start = render(
+        &mut s,
+        "radiosity-scene",
+        json!({"solve": p, "step": 0, "show": "unshot"}),
+        16,
+    );
+    assert_eq!(start.stats["step"]["k"], 0);
     let view = json!({"solve": p, "step": 5, "show": "unshot"});
     let r = render(&mut s, "radiosity-scene", view, 32);
     assert_eq!(r.stats["highlight"], json!(shots.states[5].shooter));
