@@ -12,9 +12,11 @@ pub mod light;
 pub mod measure;
 pub mod radiosity;
 pub mod raster;
+pub mod ray;
 pub mod sample;
 pub mod scene;
 pub mod shading;
 pub mod spec;
+pub mod texture;
 
 pub use error::Error;

@@ -9,6 +9,7 @@
 import listing from './generated/catalog.json';
 import type { Curve, Listing } from './generated/core';
 import { mergeStats, splitRows } from './bands';
+import { spawnWorker } from './spawn';
 import type { Image, Reply, RenderReply, Request, RequestMessage, ResponseMessage, Sanitized } from './protocol';
 
 /** Rejection reason of a request that a newer one on the same channel replaced. */
@@ -18,6 +19,21 @@ export class Dropped extends Error {
     this.name = 'Dropped';
   }
 }
+
+/** Rejection reason of a request cancelled by the user (a kind of drop: nothing to show). */
+export class Cancelled extends Dropped {
+  constructor() {
+    super();
+    this.message = 'cancelled';
+    this.name = 'Cancelled';
+  }
+}
+
+/** Whether a request on `channel` may go on: nothing when it may at once, else a promise that
+ * settles when it may (a widget's view of the engine waits while the widget is hidden). A gate
+ * lets a newer request on the same channel release an older one, which then is dropped: no more
+ * than one request per channel waits. */
+export type Gate = (channel: string) => Promise<void> | void;
 
 export const catalog = listing as unknown as Listing;
 
@@ -36,6 +52,8 @@ interface Slot {
   worker: Worker | null;
   job: Job | null;
   nextId: number;
+  /** The worker's wasm memory in bytes, as of its last answer (0 before one). */
+  wasmBytes: number;
 }
 
 export interface EngineStats {
@@ -44,6 +62,8 @@ export interface EngineStats {
   /** Jobs dropped before they reached a worker, or whose replies came too late. */
   dropped: number;
   restarts: number;
+  /** Requests cancelled by the user (a running one stops its worker). */
+  cancelled: number;
 }
 
 /** A rendered frame: every image of it (assembled from the bands), the merged stats. */
@@ -66,6 +86,8 @@ export interface RenderOptions {
   /** Runs every band on the worker of this affinity, whose session holds what the scene needs
    * (a solve advanced by `stepped` calls with the same affinity). */
   affinity?: string;
+  /** Awaited before the bands are queued. */
+  gate?: Gate;
 }
 
 /** Frames smaller than this many pixels are not worth splitting. */
@@ -76,7 +98,7 @@ const BANDS_PER_WORKER = 2;
 
 export class Engine {
   readonly size: number;
-  readonly stats: EngineStats = { sent: 0, dropped: 0, restarts: 0 };
+  readonly stats: EngineStats = { sent: 0, dropped: 0, restarts: 0, cancelled: 0 };
   private slots: Slot[];
   private queue: Job[] = [];
   private generations = new Map<string, number>();
@@ -85,7 +107,7 @@ export class Engine {
 
   constructor(size = Math.max(1, Math.min(8, navigator.hardwareConcurrency || 2))) {
     this.size = size;
-    this.slots = Array.from({ length: size }, (_, index) => ({ index, worker: null, job: null, nextId: 1 }));
+    this.slots = Array.from({ length: size }, (_, index) => ({ index, worker: null, job: null, nextId: 1, wasmBytes: 0 }));
   }
 
   /** Tells `listener` whenever a worker crashed and was restarted; returns the unsubscriber. */
@@ -125,8 +147,45 @@ export class Engine {
   }
 
   /** A single request on `channel` (latest wins). */
-  request(channel: string, request: Request): Promise<Reply> {
-    return this.submit(channel, this.begin(channel), request);
+  async request(channel: string, request: Request, gate?: Gate): Promise<Reply> {
+    const generation = this.begin(channel);
+    const held = this.hold(channel, generation, gate);
+    if (held) await held;
+    return this.submit(channel, generation, request);
+  }
+
+  /** Nothing when a request of `generation` on `channel` may go on at once (so that it is queued
+   * in the same task), else a promise that waits for `gate` and is rejected with Dropped when a
+   * newer request replaced this one meanwhile. */
+  private hold(channel: string, generation: number, gate?: Gate): Promise<void> | null {
+    const wait = gate?.(channel);
+    if (!wait) return null;
+    return wait.then(() => {
+      if (this.generations.get(channel) !== generation) {
+        this.stats.dropped += 1;
+        throw new Dropped();
+      }
+    });
+  }
+
+  /** Cancels what runs on `channel`: queued jobs are dropped, a worker running one of its jobs
+   * is stopped and starts afresh on demand (its sessions are lost, nothing else). */
+  cancel(channel: string) {
+    const g = (this.generations.get(channel) ?? 0) + 1;
+    this.generations.set(channel, g);
+    this.dropQueued((j) => j.channel === channel, () => new Cancelled());
+    for (const slot of this.slots) {
+      const job = slot.job;
+      if (!job || job.channel !== channel) continue;
+      slot.job = null;
+      slot.worker?.terminate();
+      slot.worker = null;
+      slot.wasmBytes = 0;
+      for (const [key, index] of this.pinned) if (index === slot.index) this.pinned.delete(key);
+      this.stats.cancelled += 1;
+      job.reject(new Cancelled());
+    }
+    this.pump();
   }
 
   async render(
@@ -138,11 +197,14 @@ export class Engine {
     options: RenderOptions = {},
   ): Promise<RenderResult> {
     const generation = this.begin(channel);
+    const held = this.hold(channel, generation, options.gate);
+    if (held) await held;
     const entry = catalog.scenes.find((s) => s.name === scene);
     const want = options.bands ?? 'auto';
     const count = !entry?.bands ? 1 : want === 'auto' ? (width * height >= SPLIT_PIXELS ? this.size * BANDS_PER_WORKER : 1) : want;
     const bands = splitRows(height, count);
     let done = 0;
+    options.onProgress?.(0, bands.length);
     const replies = await Promise.all(
       bands.map((rows) =>
         this.submit(channel, generation, { kind: 'render', scene, params, width, height, rows: bands.length > 1 ? rows : undefined }, options.affinity).then((r) => {
@@ -170,8 +232,11 @@ export class Engine {
 
   /** Runs trace `name`; with an `affinity`, on the worker of that affinity (whose session holds
    * what the trace builds on). */
-  async trace<T = unknown>(channel: string, name: string, params: unknown, affinity?: string): Promise<T> {
-    const r = await this.submit(channel, this.begin(channel), { kind: 'trace', name, params }, affinity);
+  async trace<T = unknown>(channel: string, name: string, params: unknown, affinity?: string, gate?: Gate): Promise<T> {
+    const generation = this.begin(channel);
+    const held = this.hold(channel, generation, gate);
+    if (held) await held;
+    const r = await this.submit(channel, generation, { kind: 'trace', name, params }, affinity);
     if (r.kind !== 'trace') throw new Error('engine: unexpected reply');
     return r.data as T;
   }
@@ -179,9 +244,11 @@ export class Engine {
   /** Repeats trace `name` on one worker (the session keeps the work between requests) until a
    * reply says `finished`; `onStep` sees every reply. A newer request on the channel stops it
    * between requests, and the work done so far stays in that worker's session. */
-  async stepped<T extends { finished: boolean }>(channel: string, name: string, params: unknown, affinity: string, onStep?: (t: T) => void): Promise<T> {
+  async stepped<T extends { finished: boolean }>(channel: string, name: string, params: unknown, affinity: string, onStep?: (t: T) => void, gate?: Gate): Promise<T> {
     const generation = this.begin(channel);
     for (;;) {
+      const held = this.hold(channel, generation, gate);
+      if (held) await held;
       const r = await this.submit(channel, generation, { kind: 'trace', name, params }, affinity);
       if (r.kind !== 'trace') throw new Error('engine: unexpected reply');
       const t = r.data as T;
@@ -192,9 +259,11 @@ export class Engine {
 
   /** Runs an experiment step by step on one worker (its run lives in that worker's session);
    * `onStep` sees the curve grow. A newer experiment on the channel stops it between steps. */
-  async experiment(channel: string, name: string, params: unknown, onStep?: (c: Curve) => void): Promise<Curve> {
+  async experiment(channel: string, name: string, params: unknown, onStep?: (c: Curve) => void, gate?: Gate): Promise<Curve> {
     const generation = this.begin(channel);
     for (;;) {
+      const held = this.hold(channel, generation, gate);
+      if (held) await held;
       const r = await this.submit(channel, generation, { kind: 'experiment-step', name, params }, channel);
       if (r.kind !== 'experiment-step') throw new Error('engine: unexpected reply');
       onStep?.(r.step.curve);
@@ -212,7 +281,7 @@ export class Engine {
 
   private ensureWorker(slot: Slot): Worker {
     if (slot.worker) return slot.worker;
-    const w = new Worker(new URL('./worker.ts', import.meta.url), { type: 'module' });
+    const w = spawnWorker();
     w.onmessage = (ev: MessageEvent<ResponseMessage>) => this.onResponse(slot, ev.data);
     w.onerror = (ev) => {
       ev.preventDefault();
@@ -241,6 +310,7 @@ export class Engine {
 
   private onResponse(slot: Slot, msg: ResponseMessage) {
     if ('ready' in msg) return;
+    if (msg.wasmBytes !== undefined) slot.wasmBytes = msg.wasmBytes;
     const job = slot.job;
     slot.job = null;
     if (job) {
@@ -273,13 +343,63 @@ export class Engine {
     this.pump();
   }
 
+  /** The wasm memory of each worker in bytes, as of its last answer. */
+  wasmMemory(): number[] {
+    return this.slots.map((s) => s.wasmBytes);
+  }
+
+  /** Test hook: stops worker `index` as if it had died mid-request (its job fails, the worker
+   * starts afresh on the next request). */
+  kill(index: number) {
+    const slot = this.slots[index];
+    if (slot?.worker) this.crash(slot, 'the engine was stopped');
+  }
+
   private restart(slot: Slot, message: string) {
     slot.worker?.terminate();
     slot.worker = null;
+    slot.wasmBytes = 0;
     for (const [key, index] of this.pinned) if (index === slot.index) this.pinned.delete(key);
     this.stats.restarts += 1;
     for (const l of this.crashListeners) l(message);
   }
+}
+
+/** What a widget sees of the engine. */
+export interface EngineApi {
+  readonly size: number;
+  readonly stats: EngineStats;
+  onCrash(listener: (message: string) => void): () => void;
+  request(channel: string, request: Request): Promise<Reply>;
+  render(channel: string, scene: string, params: unknown, width: number, height: number, options?: RenderOptions): Promise<RenderResult>;
+  trace<T = unknown>(channel: string, name: string, params: unknown, affinity?: string): Promise<T>;
+  stepped<T extends { finished: boolean }>(channel: string, name: string, params: unknown, affinity: string, onStep?: (t: T) => void): Promise<T>;
+  experiment(channel: string, name: string, params: unknown, onStep?: (c: Curve) => void): Promise<Curve>;
+  sanitize<T = Record<string, unknown>>(name: string, raw: unknown): Promise<Sanitized<T>>;
+  cancel(channel: string): void;
+}
+
+/** The engine as one widget sees it: every request (and every step of an experiment) first
+ * waits for `gate`, which holds it while the widget cannot be seen. Restores are never held. */
+export function gated(e: Engine, gate: Gate): EngineApi {
+  return {
+    size: e.size,
+    stats: e.stats,
+    onCrash: (l) => e.onCrash(l),
+    request: (c, r) => e.request(c, r, gate),
+    render: (c, scene, p, w, h, o = {}) => e.render(c, scene, p, w, h, { ...o, gate }),
+    trace<T>(c: string, n: string, p: unknown, affinity?: string) {
+      return e.trace<T>(c, n, p, affinity, gate);
+    },
+    stepped<T extends { finished: boolean }>(c: string, n: string, p: unknown, affinity: string, onStep?: (t: T) => void) {
+      return e.stepped<T>(c, n, p, affinity, onStep, gate);
+    },
+    experiment: (c, n, p, onStep) => e.experiment(c, n, p, onStep, gate),
+    sanitize<T>(n: string, raw: unknown) {
+      return e.sanitize<T>(n, raw);
+    },
+    cancel: (c) => e.cancel(c),
+  };
 }
 
 export const engine = new Engine();

@@ -6,7 +6,7 @@
 import * as catalog from '../engine/catalog';
 import type { Orbit, RadiosityProblem, RadiosityView, SolveProgress, SolveSummary } from '../engine/generated/core';
 import type { RenderResult } from '../engine/client';
-import { onDrag } from './canvas';
+import { onDrag, pointerLocal } from './canvas';
 import type { Kit } from './kit';
 
 export const SCENE = catalog.scene('radiosity-scene');
@@ -41,7 +41,7 @@ export function summaryText(s: SolveSummary): string {
 export async function solve(kit: Kit, channel: string, problem: RadiosityProblem): Promise<SolveSummary | null> {
   const p = await kit.call(
     kit.ctx.engine.stepped<SolveProgress>(channel, 'radiosity-solve', { solve: problem, budget_ms: 40 }, AFFINITY, (s) => {
-      kit.progress(s.finished ? 1 : s.done, s.finished ? 1 : s.total);
+      kit.progress(s.finished ? 1 : s.done, s.finished ? 1 : s.total, channel);
       if (!s.finished) kit.status(`${s.phase}: ${s.done.toLocaleString('en')} of ${s.total.toLocaleString('en')}…`);
     }),
   );
@@ -63,14 +63,15 @@ export function dragOrbit(el: HTMLElement, orbit: () => Orbit, onOrbit: (o: Orbi
   return onDrag(
     el,
     (ev) => {
+      const at = pointerLocal(el, ev);
       if (ev.type === 'pointerdown' || !last) {
-        last = { x: ev.clientX, y: ev.clientY };
+        last = at;
         return;
       }
       const o = orbit();
-      // Degrees per CSS pixel: half a turn across a 360-pixel picture.
-      const next = { ...o, yaw: clamp(o.yaw - (ev.clientX - last.x) * 0.5, yaw), pitch: clamp(o.pitch + (ev.clientY - last.y) * 0.5, pitch) };
-      last = { x: ev.clientX, y: ev.clientY };
+      // Degrees per CSS pixel of the picture: half a turn across a 360-pixel picture.
+      const next = { ...o, yaw: clamp(o.yaw - (at.x - last.x) * 0.5, yaw), pitch: clamp(o.pitch + (at.y - last.y) * 0.5, pitch) };
+      last = at;
       if (next.yaw !== o.yaw || next.pitch !== o.pitch) onOrbit(next, true);
     },
     () => {

@@ -11,7 +11,7 @@ import type { FormFactorAnswer, FormFactorRequest } from '../engine/generated/co
 import { offered, select, slider } from '../ui/controls';
 import { Kit } from '../ui/kit';
 import { startFromLink, type CoreParams, type LinkState } from '../ui/link-state';
-import { onDrag } from '../ui/canvas';
+import { onDrag, pointerLocal } from '../ui/canvas';
 import { button } from '../ui/radiosity';
 import type { MountFn } from '../ui/registry';
 import { drawDiagram, drawDisc, LAYOUT, showGeometry, showNumbers } from './form-factor-view';
@@ -162,12 +162,13 @@ export const mount: MountFn = (root, ctx) => {
     onDrag(
       diagram,
       (ev) => {
+        const at = pointerLocal(diagram, ev);
         if (last && ev.type !== 'pointerdown') {
-          state.yaw = clamp(state.yaw - (ev.clientX - last.x) * 0.5, yaw);
-          state.pitch = clamp(state.pitch + (ev.clientY - last.y) * 0.4, pitch);
+          state.yaw = clamp(state.yaw - (at.x - last.x) * 0.5, yaw);
+          state.pitch = clamp(state.pitch + (at.y - last.y) * 0.4, pitch);
           void changed();
         }
-        last = { x: ev.clientX, y: ev.clientY };
+        last = at;
       },
       () => (last = null),
     ),

@@ -131,14 +131,18 @@ export const mount: MountFn = (root, ctx) => {
       ['progressive-hemicube', { ...problemOf(state, 'progressive'), form_factors: 'hemicube', resolution: PLOT_RESOLUTION }],
       ['stochastic', { ...problemOf(state, 'stochastic'), rays: PLOT_RAYS }],
     ];
-    for (const [name, p] of runs) {
+    for (const [k, [name, p]] of runs.entries()) {
       // The plot's runs go to another worker than the pictures, one after the other.
-      const t = await kit.call(ctx.engine.trace<StepsTrace>(`gather-vs-shoot:plot:${name}`, STEPS.name, p, `${AFFINITY}-plot`));
+      const channel = `gather-vs-shoot:plot:${name}`;
+      kit.progress(k, runs.length, channel);
+      const t = await kit.call(ctx.engine.trace<StepsTrace>(channel, STEPS.name, p, `${AFFINITY}-plot`));
       if (measured !== key) return;
-      if (t) traces[name] = t;
+      // Cancelled or failed: the plot keeps what it has, and the next change measures again.
+      if (!t) return void (measured = '');
+      traces[name] = t;
       redrawPlot();
-      kit.progress(Object.keys(traces).length, runs.length);
     }
+    kit.progress(runs.length, runs.length);
   }
 
   function build() {

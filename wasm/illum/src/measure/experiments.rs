@@ -11,6 +11,9 @@ pub fn all() -> Vec<Experiment> {
         .into_iter()
         .chain(shading_compare::all())
         .chain(crate::radiosity::experiments())
+        .chain(crate::ray::experiments())
+        .chain(crate::texture::experiments())
+        .chain(crate::shading::experiments::experiments())
         .collect()
 }
 
@@ -18,11 +21,17 @@ pub fn all() -> Vec<Experiment> {
 /// widget sends its state) where the experiment uses them; an unknown name or bad parameters are
 /// an error.
 pub fn by_name(name: &str, params_json: &str) -> Result<Experiment, Error> {
+    if let Some(e) = crate::ray::experiments::by_name(name, params_json) {
+        return e;
+    }
     match name {
         LAMBERT_SUPERSAMPLING => Ok(lambert_supersampling(&crate::spec::parse(
             LAMBERT_SUPERSAMPLING,
             params_json,
         )?)),
+        _ if crate::texture::experiment_names().contains(&name) => {
+            crate::texture::experiment_by_name(name, params_json)
+        }
         _ => match shading_compare::parse_name(name) {
             Some((method, mesh)) => shading_compare::with_params(method, mesh, params_json),
             None => all()
