@@ -19,14 +19,26 @@ test('every slide from 70 to 96 has a radiosity widget', () => {
   for (const s of RADIOSITY) expect(s.widgets.length, `slide ${s.n}`).toBeGreaterThan(0);
 });
 
+/** The setting each slide opens its widget in (the slides with a widget of their own have none). */
+const PRESET_OF: Record<number, string> = {
+  70: 'cornell', 71: 'direct', 72: 'flat', 73: 'emission', 74: 'furnace', 75: 'furnace', 76: 'coarse', 77: 'direct-solve',
+  78: 'equation', 79: 'channels', 80: 'nusselt', 81: 'angles', 82: 'small-far', 83: 'close', 84: 'reciprocity', 86: 'size',
+  87: 'gathering', 88: 'row-column', 89: 'first-shot', 90: 'unshot', 91: 'ambient', 92: 'walk', 93: 'fine', 94: 'dim', 95: 'gouraud',
+};
+
 for (const s of RADIOSITY) {
-  test(`slide ${s.n} (${s.title}): its widget is ready and every picture is non-constant`, async ({ page, problems }) => {
+  test(`slide ${s.n} (${s.title}): its widget is ready in the slide's setting and every picture is non-constant`, async ({ page, problems }) => {
     await page.goto(`./#/${s.n}`);
     await atSlide(page, s.n);
     for (const id of s.widgets) {
       const root = page.locator(`[data-widget="${id}"]`);
       await expect(root).toHaveAttribute('data-ready', 'true');
       await expect(root).toHaveAttribute('data-error', '');
+      if (PRESET_OF[s.n]) {
+        await expect(root).toHaveAttribute('data-preset', PRESET_OF[s.n]);
+        await expect(root.locator('select[data-param=preset]')).toHaveValue(PRESET_OF[s.n]);
+        await expect(root.locator('[data-role=point]')).not.toBeEmpty();
+      }
       // Pictures (the core's images, the drawn diagrams); the plots are lines on a background.
       const pictures = 'canvas:not(.rad-lines):not(.uplot canvas)';
       const n = await root.locator(pictures).count();
@@ -168,6 +180,112 @@ test('radiosity-aspects: new rays change the stochastic picture, ε the links', 
   await root.locator('input[data-param=epsilon]').fill('0.15');
   await expect.poll(async () => Number(await root.getAttribute('data-links'))).not.toBe(links);
   await expect.poll(async () => Number(await root.getAttribute('data-curve-points')), { timeout: 30_000 }).toBeGreaterThan(1);
+  expect(problems.list).toEqual([]);
+});
+
+// Closed forms (Howell's catalogue of configuration factors), derived here independently of the core.
+/** Parallel, directly opposed a × b rectangles at distance c (Howell C-11). */
+function parallelRectangles(a: number, b: number, c: number): number {
+  const [x, y] = [a / c, b / c];
+  const [x1, y1] = [Math.sqrt(1 + x * x), Math.sqrt(1 + y * y)];
+  return (2 / (Math.PI * x * y)) * (
+    Math.log((x1 * y1) / Math.sqrt(1 + x * x + y * y)) + x * y1 * Math.atan(x / y1) + y * x1 * Math.atan(y / x1) - x * Math.atan(x) - y * Math.atan(y)
+  );
+}
+/** A point under the corner of a parallel a × b rectangle at distance c (Howell B-3). */
+function pointToRectangleCorner(a: number, b: number, c: number): number {
+  const [x, y] = [a / c, b / c];
+  const [x1, y1] = [Math.sqrt(1 + x * x), Math.sqrt(1 + y * y)];
+  return (1 / (2 * Math.PI)) * ((x / x1) * Math.atan(y / x1) + (y / y1) * Math.atan(x / y1));
+}
+
+test('form-factor: opposed unit squares give the closed forms, by every method', async ({ page, problems }) => {
+  expect(parallelRectangles(1, 1, 1)).toBeCloseTo(0.19982, 5); // the tabulated value
+  const placed = { x: 0, y: 0, z: 1, tilt: 0, turn: 0, width: 1, height: 1, resolution: 128, hemicubes: 8, samples: 16384 };
+  await page.goto(link(84, 'form-factor', placed));
+  const root = page.locator('[data-widget=form-factor]');
+  await expect(root).toHaveAttribute('data-ready', 'true');
+  await expect.poll(async () => (await state(root)).hemicubes).toBe(8);
+  await expect(root.locator('tr[data-method=hemicube]')).toContainText('8×8');
+  const value = async (m: string) => Number(await root.locator(`tr[data-method=${m}]`).getAttribute('data-value'));
+  const exact = parallelRectangles(1, 1, 1);
+  expect(Math.abs((await value('analytic')) - exact)).toBeLessThan(1e-9);
+  // 8 × 8 hemicubes of 128² pixels: a few parts in a thousand.
+  expect(Math.abs((await value('hemicube')) - exact)).toBeLessThan(3e-3);
+  // Monte Carlo within four of its standard errors, which is small at 16,384 samples.
+  const se = Number(await root.locator('tr[data-method=montecarlo]').getAttribute('data-se'));
+  expect(se).toBeGreaterThan(0);
+  expect(se).toBeLessThan(5e-3);
+  expect(Math.abs((await value('montecarlo')) - exact)).toBeLessThan(4 * se);
+  // The centre of i sees the square as four rectangles over their corners; the covered share of
+  // the base circle is that point's form factor.
+  expect(Math.abs((await value('nusselt')) - 4 * pointToRectangleCorner(0.5, 0.5, 1))).toBeLessThan(3e-3);
+  // Reciprocity with equal areas: F_ji = F_ij.
+  await expect(root.locator('[data-role=geometry]')).toContainText(`F_ij A_i/A_j = ${exact.toFixed(6)}`.replace(/_([a-z])/g, '$1'));
+  expect(problems.list).toEqual([]);
+});
+
+test('form-factor: the small-patch formula holds far away, not close by', async ({ page, problems }) => {
+  await page.goto('./#/82');
+  const root = page.locator('[data-widget=form-factor]');
+  await expect(root).toHaveAttribute('data-preset', 'small-far');
+  const value = async (m: string) => Number(await root.locator(`tr[data-method=${m}]`).getAttribute('data-value'));
+  // 0.1 × 0.1 at height 2 over the centre of i: cos φ = 1, A_j / (π r²). Patch i (1 × 1) is
+  // not quite small at that distance: within 10 %.
+  const formula = 0.01 / (Math.PI * 4);
+  expect(await value('small-patch')).toBeCloseTo(formula, 10);
+  expect(Math.abs((await value('analytic')) - formula) / formula).toBeLessThan(0.1);
+  await root.locator('select[data-param=preset]').selectOption('close');
+  await expect(root).toHaveAttribute('data-preset', 'close');
+  await expect.poll(async () => Math.abs((await value('small-patch')) - (await value('analytic'))) / (await value('analytic'))).toBeGreaterThan(0.5);
+  expect(problems.list).toEqual([]);
+});
+
+test('radiosity-scene: the furnace conserves energy, B = E / (1 − ρ), and a solver change keeps the solution', async ({ page, problems }) => {
+  const root = page.locator('[data-widget=radiosity-scene]');
+  const largest = async () => JSON.parse((await root.getAttribute('data-max')) ?? '[0,0,0]') as number[];
+  for (const [rho, solver] of [[0.5, 'direct'], [0.9, 'gauss-seidel'], [0.99, 'progressive']] as const) {
+    await page.goto(link(74, 'radiosity-scene', { scene: 'furnace', rho, solver, subdivide: 2 }));
+    await expect(root).toHaveAttribute('data-ready', 'true');
+    await expect.poll(async () => JSON.parse((await root.getAttribute('data-summary')) ?? 'null')?.solver).toBe(solver);
+    await expect.poll(async () => (await largest())[0] > 0).toBe(true);
+    for (const b of await largest()) expect(Math.abs(b - 1 / (1 - rho)) / (1 / (1 - rho)), `ρ = ${rho}, ${solver}`).toBeLessThan(1e-3);
+  }
+  // The Cornell box: Gauss–Seidel and Gaussian elimination agree.
+  const solved = async (solver: string) => {
+    await page.goto(link(77, 'radiosity-scene', { solver, subdivide: 2 }));
+    await expect.poll(async () => JSON.parse((await root.getAttribute('data-summary')) ?? 'null')?.solver).toBe(solver);
+    await expect.poll(async () => (await largest())[0] > 0).toBe(true);
+    return largest();
+  };
+  const [d, g] = [await solved('direct'), await solved('gauss-seidel')];
+  for (let c = 0; c < 3; c++) expect(Math.abs(g[c] - d[c]) / d[c]).toBeLessThan(1e-4);
+  expect(problems.list).toEqual([]);
+});
+
+test('gather-vs-shoot: Gauss–Seidel sweeps converge to the direct solution', async ({ page, problems }) => {
+  await page.goto('./#/87');
+  const root = page.locator('[data-widget=gather-vs-shoot]');
+  await expect(root).toHaveAttribute('data-preset', 'gathering');
+  await expect(root).toHaveAttribute('data-step', '1');
+  const e1 = Number(await root.getAttribute('data-step-error'));
+  await root.locator('button[data-role=last]').click();
+  await expect.poll(async () => Number(await root.getAttribute('data-step-error'))).toBeLessThan(Math.min(1e-5, e1 * 1e-3));
+  expect(problems.list).toEqual([]);
+});
+
+test('the setting menu opens another slide’s example, and a change of one’s own leaves it', async ({ page, problems }) => {
+  await page.goto('./#/71');
+  const root = page.locator('[data-widget=radiosity-scene]');
+  await expect(root).toHaveAttribute('data-preset', 'direct');
+  expect((await state(root)).bounces).toBe(1);
+  await root.locator('select[data-param=preset]').selectOption('furnace');
+  await expect.poll(async () => (await state(root)).scene).toBe('furnace');
+  expect((await state(root)).rho).toBe(0.9);
+  await expect(root).toHaveAttribute('data-preset', 'furnace');
+  await root.locator('input[data-param=rho]').fill('0.7');
+  await expect(root).toHaveAttribute('data-preset', '');
+  await expect(root.locator('select[data-param=preset]')).toHaveValue('');
   expect(problems.list).toEqual([]);
 });
 

@@ -130,7 +130,7 @@ const cases: Case[] = [
     slide: 90,
     canvas: 'canvas[data-role=image]',
     first: (root) => root.locator('button[data-role=forward]').click(),
-    landed: (s) => s.step === 4,
+    landed: (s) => s.step === 5,
     second: (root) => root.locator('input[data-param=mesh]').uncheck(),
     after: (root) => root.locator('button[data-role=first]').click(),
     recovered: (s) => s.step === 0 && s.mesh === false,

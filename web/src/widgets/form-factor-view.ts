@@ -4,6 +4,7 @@
 
 import type { FormFactorAnswer, MethodResult, Polyline } from '../engine/generated/core';
 import { hiDpi } from '../ui/canvas';
+import { PLOT_LAYOUT } from './form-factor-plot';
 
 export const LAYOUT = `<div class="ff">
   <div class="rad-pair">
@@ -15,6 +16,7 @@ export const LAYOUT = `<div class="ff">
   </div>
   <table class="rad-numbers" data-role="numbers"></table>
   <div class="rad-note" data-role="geometry"></div>
+  ${PLOT_LAYOUT}
   <div data-role="chrome"></div>
   <div class="widget-controls" data-role="controls"></div>
 </div>`;
@@ -103,7 +105,8 @@ export function showNumbers(table: HTMLElement, a: FormFactorAnswer, res: number
     row('hemicube', `hemicube ${res}², ${k}×${k}`, a.hemicube) +
     row('montecarlo', `Monte Carlo, ${samples.toLocaleString('en')} samples`, a.montecarlo, se === null ? '' : ` ± ${se.toExponential(1)}`) +
     row('small-patch', 'cos φ<sub>i</sub> cos φ<sub>j</sub> A<sub>j</sub> / (π r²)', a.small_patch, '', false) +
-    `<tr data-method="nusselt" data-value="${a.nusselt.covered_fraction}"><td>covered share of the circle</td><td>${f6(a.nusselt.covered_fraction)}</td><td>point at the centre</td><td>—</td></tr>`;
+    `<tr data-method="nusselt" data-value="${a.nusselt.covered_fraction}"><td>covered share of the circle</td><td>${f6(a.nusselt.covered_fraction)}</td><td>point at the centre</td><td>—</td></tr>`;  // The Monte Carlo estimate's standard error, for a check against a closed form.
+  table.querySelector<HTMLElement>('tr[data-method=montecarlo]')!.dataset.se = se === null ? '' : String(se);
 }
 
 export function showGeometry(el: HTMLElement, a: FormFactorAnswer) {

@@ -14,6 +14,9 @@ import { startFromLink, type CoreParams, type LinkState } from '../ui/link-state
 import { onDrag, pointerLocal } from '../ui/canvas';
 import { button } from '../ui/radiosity';
 import type { MountFn } from '../ui/registry';
+import { presetControl, presetOf, withPreset, type Preset } from '../ui/radiosity-presets';
+import { errorPlot } from './form-factor-plot';
+import { PRESETS as PLACEMENTS } from './form-factor-presets';
 import { drawDiagram, drawDisc, LAYOUT, showGeometry, showNumbers } from './form-factor-view';
 import './radiosity.css';
 
@@ -58,6 +61,8 @@ const DEFAULTS: State = {
   pitch: BASE.view.pitch,
 };
 
+const PRESETS = PLACEMENTS as Preset<State>[];
+
 const requestOf = (s: State): FormFactorRequest => ({
   ...BASE,
   target: { centre: [s.x, s.y, s.z], tilt: s.tilt, turn: s.turn, width: s.width, height: s.height },
@@ -100,9 +105,13 @@ export const mount: MountFn = (root, ctx) => {
   const kit = new Kit(root, ctx, LAYOUT);
   const diagram = kit.q<HTMLCanvasElement>('diagram');
   const disc = kit.q<HTMLCanvasElement>('disc');
-  let state = structuredClone(DEFAULTS);
+  // The slide's own setting is where the widget starts (a link changes it field by field).
+  const start = withPreset(DEFAULTS, presetOf(PRESETS, root));
+  let state = structuredClone(start);
   const snapshot = (): State => structuredClone(state);
   let answer: FormFactorAnswer | null = null;
+  const ringPlot = errorPlot(kit);
+  let presets: { sync(s: State): void } = { sync: () => {} };
 
   function draw() {
     if (!answer) return;
@@ -112,6 +121,8 @@ export const mount: MountFn = (root, ctx) => {
 
   async function changed(report = true) {
     if (report) kit.report(snapshot());
+    presets.sync(state);
+    ringPlot(state.resolution, state.samples);
     const t0 = performance.now();
     const a = await kit.call(ctx.engine.trace<FormFactorAnswer>('form-factor', TRACE.name, requestOf(state)));
     if (!a) return;
@@ -128,6 +139,14 @@ export const mount: MountFn = (root, ctx) => {
 
   function build() {
     const box = kit.q('controls');
+    box.replaceChildren();
+    const menu = presetControl(root, PRESETS, DEFAULTS, (p) => {
+      state = withPreset(DEFAULTS, p);
+      build();
+      void changed();
+    }, ['yaw', 'pitch', 'seed', 'resolution', 'hemicubes', 'samples']);
+    presets = menu;
+    box.append(menu.el);
     for (const d of SLIDERS) {
       const r = offered(TRACE, d.path, d.ui);
       const s = slider({ key: d.key, label: d.label, min: r.min, max: r.max, step: d.step, value: state[d.key], digits: d.step < 1 ? 2 : 0 }, (v) => {
@@ -177,7 +196,7 @@ export const mount: MountFn = (root, ctx) => {
   resize.observe(diagram);
   kit.onDestroy(() => resize.disconnect());
 
-  startFromLink(kit, DEFAULTS, read, CORE, (restored) => {
+  startFromLink(kit, start, read, CORE, (restored) => {
     state = restored;
     build();
     void changed(false);

@@ -17,6 +17,8 @@ import { AFFINITY, PROBLEM_DEFAULTS, render, SCENE, VIEW_DEFAULTS } from '../ui/
 import type { MountFn } from '../ui/registry';
 import { Stepper } from '../ui/stepper';
 import { LAYOUT, METHOD_TEXT, plotSeries, stepText } from './gather-vs-shoot-view';
+import { presetControl, presetOf, withPreset, type Preset } from '../ui/radiosity-presets';
+import { STEP_PRESETS } from './radiosity-steps-presets';
 import './radiosity.css';
 
 const STEPS = catalog.trace('radiosity-steps');
@@ -38,6 +40,7 @@ interface State {
 }
 
 const DEFAULTS: State = { method: 'progressive', subdivide: 2, step: 3, ambient: false, mesh: true, matrix: true };
+const PRESETS = STEP_PRESETS as Preset<State>[];
 const problemOf = (s: State, solver: SolverKind = s.method): RadiosityProblem => ({ ...PROBLEM_DEFAULTS, subdivide: s.subdivide, solver });
 const viewOf = (s: State): RadiosityView => ({ ...VIEW_DEFAULTS, solve: problemOf(s), step: s.step, ambient: s.ambient, mesh: s.mesh });
 const CORE: CoreParams<State> = { entry: SCENE.name, params: viewOf, fields: { 'solve.subdivide': 'subdivide', 'solve.solver': 'method', step: 'step', ambient: 'ambient', mesh: 'mesh' } };
@@ -53,9 +56,12 @@ function read(link: LinkState, s: State) {
 
 export const mount: MountFn = (root, ctx) => {
   const kit = new Kit(root, ctx, LAYOUT(SIDE));
-  const plot = new Plot(kit.q('plot'), { x: { label: 'ms', log: true }, y: { label: 'relative error', log: true }, height: 170 });
+  const plot = new Plot(kit.q('plot'), { x: { label: 'ms', log: true }, y: { label: 'relative error', log: true }, height: 130 });
   kit.onDestroy(() => plot.destroy());
-  let state = structuredClone(DEFAULTS);
+  // The slide's own setting is where the widget starts (a link changes it field by field).
+  const start = withPreset(DEFAULTS, presetOf(PRESETS, root));
+  let state = structuredClone(start);
+  let presets: { sync(s: State): void } = { sync: () => {} };
   const snapshot = (): State => structuredClone(state);
   let trace: StepsTrace | null = null;
   let traces: Record<string, StepsTrace> = {};
@@ -75,6 +81,7 @@ export const mount: MountFn = (root, ctx) => {
   kit.q('transport').replaceWith(stepper.el);
 
   function redrawPlot() {
+    presets.sync(state);
     const step = trace?.steps[state.step] ?? null;
     const { series, rules } = plotSeries(traces, trace, step, state.matrix);
     if (series.length) plot.set(series, rules);
@@ -147,6 +154,14 @@ export const mount: MountFn = (root, ctx) => {
 
   function build() {
     const box = kit.q('controls');
+    box.replaceChildren();
+    const menu = presetControl(root, PRESETS, DEFAULTS, (p) => {
+      state = withPreset(DEFAULTS, p);
+      build();
+      void load();
+    }, ['step']);
+    presets = menu;
+    box.append(menu.el);
     const method = select('method', 'method', METHODS.map((m) => ({ value: m, text: METHOD_TEXT[m] })), state.method, (v) => {
       state.method = v as SolverKind;
       void load();
@@ -170,7 +185,7 @@ export const mount: MountFn = (root, ctx) => {
     );
   }
 
-  startFromLink(kit, DEFAULTS, read, CORE, (restored) => {
+  startFromLink(kit, start, read, CORE, (restored) => {
     state = restored;
     build();
     void load(false);

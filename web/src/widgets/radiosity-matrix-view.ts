@@ -15,7 +15,7 @@ export const LAYOUT = (side: number, scene: number) => `<div class="rm">
   <div class="rad-note rm-equation" data-role="equation" aria-live="polite"></div>
   <div data-role="chrome"></div>
   <div class="widget-controls" data-role="controls"></div>
-  <div class="rm-table" data-role="table"></div>
+  <div class="rm-table" data-role="table" tabindex="0" role="region" aria-label="every patch: reflectance, emission, radiosity and the selected entries"></div>
 </div>`;
 
 const CHANNEL = ['red', 'green', 'blue'];

@@ -13,6 +13,8 @@ import { startFromLink, type CoreParams, type LinkState } from '../ui/link-state
 import { PROBLEM_DEFAULTS, render, VIEW_DEFAULTS } from '../ui/radiosity';
 import type { MountFn } from '../ui/registry';
 import { LAYOUT, showEquation, showTable } from './radiosity-matrix-view';
+import { presetControl, presetOf, withPreset, type Preset } from '../ui/radiosity-presets';
+import { MATRIX_PRESETS } from './radiosity-steps-presets';
 import './radiosity.css';
 
 const ENTRY = catalog.scene('radiosity-matrix');
@@ -36,6 +38,7 @@ interface State {
 }
 
 const DEFAULTS: State = { scene: 'cornell', channel: BASE.channel, row: BASE.row, column: BASE.column };
+const PRESETS = MATRIX_PRESETS as Preset<State>[];
 const sceneOf = (s: State) => SCENES.find((x) => x.key === s.scene) ?? SCENES[0];
 const problemOf = (s: State) => {
   const c = sceneOf(s);
@@ -56,13 +59,17 @@ function read(link: LinkState, s: State) {
 export const mount: MountFn = (root, ctx) => {
   const kit = new Kit(root, ctx, LAYOUT(SIDE, SCENE_SIDE));
   const matrix = kit.q<HTMLCanvasElement>('matrix');
-  let state = structuredClone(DEFAULTS);
+  // The slide's own setting is where the widget starts (a link changes it field by field).
+  const start = withPreset(DEFAULTS, presetOf(PRESETS, root));
+  let state = structuredClone(start);
+  let presets: { sync(s: State): void } = { sync: () => {} };
   const snapshot = (): State => structuredClone(state);
   let n = 0;
   const sliders: Record<'row' | 'column', { input: HTMLInputElement; set(v: number): void }> = {} as never;
 
   async function frame(report = true) {
     if (report) kit.report(snapshot());
+    presets.sync(state);
     const t0 = performance.now();
     const view = { ...VIEW_DEFAULTS, solve: { ...PROBLEM_DEFAULTS, ...problemOf(state) }, show: 'reflectance' as const, mesh: true, highlight: state.row };
     const [r, pic] = await Promise.all([kit.call(ctx.engine.render('radiosity-matrix', ENTRY.name, requestOf(state), SIDE, SIDE)), render(kit, 'radiosity-matrix:scene', view, SCENE_SIDE)]);
@@ -97,6 +104,14 @@ export const mount: MountFn = (root, ctx) => {
 
   function build() {
     const box = kit.q('controls');
+    box.replaceChildren();
+    const menu = presetControl(root, PRESETS, DEFAULTS, (p) => {
+      state = withPreset(DEFAULTS, p);
+      build();
+      void frame();
+    }, ['row', 'column']);
+    presets = menu;
+    box.append(menu.el);
     const sceneSel = select('scene', 'scene', SCENES.map((x) => ({ value: x.key, text: x.text })), state.scene, (v) => {
       state.scene = v;
       // A smaller scene may not have the selected patches.
@@ -119,7 +134,7 @@ export const mount: MountFn = (root, ctx) => {
     }
   }
 
-  startFromLink(kit, DEFAULTS, read, CORE, (restored) => {
+  startFromLink(kit, start, read, CORE, (restored) => {
     state = restored;
     build();
     void frame(false);

@@ -9,6 +9,7 @@ import { button, SCENE, SOLVER_TEXT } from '../ui/radiosity';
 
 export interface State {
   scene: RadiosityScene;
+  blocks: boolean;
   subdivide: number;
   solver: SolverKind;
   form_factors: FormFactorKind;
@@ -90,6 +91,10 @@ export function buildControls(box: HTMLElement, s: State, cb: Callbacks): () => 
     s.light = v;
     cb.changed(true);
   });
+  const blocks = toggle('blocks', 'the two blocks', s.blocks, (v) => {
+    s.blocks = v;
+    cb.changed(true);
+  });
   const rho = slider({ key: 'rho', label: 'ρ (every face)', ...offered(SCENE, 'solve.rho', { min: 0, max: 0.99 }), step: 0.01, value: s.rho }, (v) => {
     s.rho = v;
     cb.changed(true);
@@ -107,12 +112,13 @@ export function buildControls(box: HTMLElement, s: State, cb: Callbacks): () => 
     cb.changed(false);
   });
   const reset = button('reset-view', 'reset camera', () => cb.resetView());
-  box.append(sceneSel, sub.el, solverSel, ffSel, bouncesSel, light.el, rho.el, interp, mesh.el, exposure.el, reset);
+  box.append(sceneSel, sub.el, solverSel, ffSel, bouncesSel, light.el, blocks.el, rho.el, interp, mesh.el, exposure.el, reset);
   const sync = () => {
     (solverSel.querySelector('select') as HTMLSelectElement).value = s.solver;
     (bouncesSel.querySelector('select') as HTMLSelectElement).value = String(s.bounces);
     sub.set(s.subdivide);
     light.el.hidden = s.scene !== 'cornell';
+    blocks.el.hidden = s.scene !== 'cornell';
     rho.el.hidden = s.scene !== 'furnace';
     // Hierarchical radiosity refines by its own oracle; stochastic radiosity needs no form factors.
     ffSel.hidden = s.solver === 'hierarchical' || s.solver === 'stochastic';

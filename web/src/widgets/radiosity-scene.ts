@@ -10,6 +10,8 @@ import { Kit } from '../ui/kit';
 import { startFromLink, type CoreParams, type LinkState } from '../ui/link-state';
 import { dragOrbit, PROBLEM_DEFAULTS, render, SCENE, solve, summaryText, VIEW_DEFAULTS } from '../ui/radiosity';
 import type { MountFn } from '../ui/registry';
+import { presetControl, presetOf, withPreset } from '../ui/radiosity-presets';
+import { PRESETS } from './radiosity-scene-presets';
 import { buildControls, DIRECT_MAX, LAYOUT, SUBDIVIDE, type State } from './radiosity-scene-view';
 import './radiosity.css';
 
@@ -17,6 +19,7 @@ const SIDE = 384;
 
 const DEFAULTS: State = {
   scene: PROBLEM_DEFAULTS.scene,
+  blocks: PROBLEM_DEFAULTS.blocks,
   subdivide: PROBLEM_DEFAULTS.subdivide,
   solver: PROBLEM_DEFAULTS.solver,
   form_factors: PROBLEM_DEFAULTS.form_factors,
@@ -31,7 +34,7 @@ const DEFAULTS: State = {
 
 const viewOf = (s: State): RadiosityView => ({
   ...VIEW_DEFAULTS,
-  solve: { ...PROBLEM_DEFAULTS, scene: s.scene, subdivide: s.subdivide, solver: s.solver, form_factors: s.form_factors, bounces: s.bounces, light: s.light, rho: s.rho },
+  solve: { ...PROBLEM_DEFAULTS, scene: s.scene, blocks: s.blocks, subdivide: s.subdivide, solver: s.solver, form_factors: s.form_factors, bounces: s.bounces, light: s.light, rho: s.rho },
   view: { yaw: s.yaw, pitch: s.pitch, zoom: s.zoom },
   interpolation: s.interpolation,
   mesh: s.mesh,
@@ -43,6 +46,7 @@ const CORE: CoreParams<State> = {
   params: viewOf,
   fields: {
     'solve.scene': 'scene',
+    'solve.blocks': 'blocks',
     'solve.subdivide': 'subdivide',
     'solve.solver': 'solver',
     'solve.form_factors': 'form_factors',
@@ -61,7 +65,7 @@ const CORE: CoreParams<State> = {
 /** The widget offers fewer subdivisions than the core accepts; everything else the core checks. */
 function read(link: LinkState, s: State) {
   link.integer('subdivide', SUBDIVIDE.min, SUBDIVIDE.max, (v) => (s.subdivide = v));
-  for (const k of ['scene', 'solver', 'form_factors', 'bounces', 'light', 'rho', 'interpolation', 'mesh', 'exposure', 'yaw', 'pitch', 'zoom'] as const) {
+  for (const k of ['scene', 'blocks', 'solver', 'form_factors', 'bounces', 'light', 'rho', 'interpolation', 'mesh', 'exposure', 'yaw', 'pitch', 'zoom'] as const) {
     link.raw(k, (v) => ((s as unknown as Record<string, unknown>)[k] = v));
   }
   if (s.solver === 'direct' && s.subdivide > DIRECT_MAX) {
@@ -73,7 +77,9 @@ function read(link: LinkState, s: State) {
 export const mount: MountFn = (root, ctx) => {
   const kit = new Kit(root, ctx, LAYOUT(SIDE));
   const canvas = kit.q<HTMLCanvasElement>('image');
-  let state = structuredClone(DEFAULTS);
+  // The slide's own setting is where the widget starts (a link changes it field by field).
+  const start = withPreset(DEFAULTS, presetOf(PRESETS, root));
+  let state = structuredClone(start);
   const snapshot = (): State => structuredClone(state);
   let summary: SolveSummary | null = null;
   let solving = 0;
@@ -96,6 +102,7 @@ export const mount: MountFn = (root, ctx) => {
       kit.status(`${summary ? summaryText(summary) : ''}${bounces} · largest B (${largest}) · frame ${ms.toFixed(1)} ms`);
     }
     root.dataset.summary = JSON.stringify(summary);
+    if (st.show !== 'reflectance') root.dataset.max = JSON.stringify(st.max);
     root.dataset.cache = JSON.stringify(r.stats.cache);
     root.dataset.shown = st.show;
     kit.frame(ms, snapshot());
@@ -122,13 +129,30 @@ export const mount: MountFn = (root, ctx) => {
 
   let sync = () => {};
   function build() {
-    sync = buildControls(kit.q('controls'), state, {
-      changed: (problem) => void changed(problem),
+    const box = kit.q('controls');
+    box.replaceChildren();
+    const presets = presetControl(root, PRESETS, DEFAULTS, (p) => {
+      state = withPreset(DEFAULTS, p);
+      build();
+      void changed(true);
+    }, ['yaw', 'pitch', 'zoom']);
+    box.append(presets.el);
+    const controls = buildControls(box, state, {
+      changed: (problem) => {
+        presets.sync(state);
+        void changed(problem);
+      },
       resetView: () => {
         Object.assign(state, VIEW_DEFAULTS.view);
+        presets.sync(state);
         void changed(false);
       },
     });
+    sync = () => {
+      controls();
+      presets.sync(state);
+    };
+    presets.sync(state);
   }
 
   kit.onDestroy(
@@ -142,7 +166,7 @@ export const mount: MountFn = (root, ctx) => {
     ),
   );
 
-  startFromLink(kit, DEFAULTS, read, CORE, (restored) => {
+  startFromLink(kit, start, read, CORE, (restored) => {
     state = restored;
     build();
     sync();
