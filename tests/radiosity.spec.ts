@@ -263,6 +263,22 @@ test('radiosity-scene: the furnace conserves energy, B = E / (1 − ρ), and a s
   expect(problems.list).toEqual([]);
 });
 
+test('radiosity-scene: ρ = 1 in the closed furnace is singular and says so; ρ = 0.999 converges to 1000', async ({ page, problems }) => {
+  await page.goto(link(74, 'radiosity-scene', { scene: 'furnace', rho: 1, subdivide: 2 }));
+  const root = page.locator('[data-widget=radiosity-scene]');
+  await expect(root).toHaveAttribute('data-ready', 'true');
+  await expect(root).toHaveAttribute('data-error', /singular/);
+  await expect(root).not.toContainText(/NaN|Infinity/);
+  await root.locator('input[data-param=rho]').fill('0.999');
+  await expect(root).toHaveAttribute('data-error', '');
+  await expect.poll(async () => JSON.parse((await root.getAttribute('data-max')) ?? '[0]')[0], { timeout: 30_000 }).toBeGreaterThan(999);
+  const b = JSON.parse((await root.getAttribute('data-max'))!) as number[];
+  for (const v of b) expect(Math.abs(v - 1000) / 1000).toBeLessThan(1e-3);
+  expect(JSON.parse((await root.getAttribute('data-summary'))!).iterations).toBeGreaterThan(1000);
+  await expect(root).not.toContainText(/NaN|Infinity/);
+  expect(problems.list).toEqual([]);
+});
+
 test('gather-vs-shoot: Gauss–Seidel sweeps converge to the direct solution', async ({ page, problems }) => {
   await page.goto('./#/87');
   const root = page.locator('[data-widget=gather-vs-shoot]');

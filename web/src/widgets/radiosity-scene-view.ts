@@ -95,7 +95,8 @@ export function buildControls(box: HTMLElement, s: State, cb: Callbacks): () => 
     s.blocks = v;
     cb.changed(true);
   });
-  const rho = slider({ key: 'rho', label: 'ρ (every face)', ...offered(SCENE, 'solve.rho', { min: 0, max: 0.99 }), step: 0.01, value: s.rho }, (v) => {
+  // Up to ρ = 1, where the closed furnace's system is singular (the core says so).
+  const rho = slider({ key: 'rho', label: 'ρ (every face)', ...offered(SCENE, 'solve.rho', { min: 0, max: 1 }), step: 0.001, value: s.rho, digits: 3 }, (v) => {
     s.rho = v;
     cb.changed(true);
   });
