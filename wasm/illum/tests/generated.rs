@@ -6,7 +6,7 @@
 use illum::catalog::{self, catalog};
 use illum::raster::{gouraud, phong, profile};
 use illum::ray::accel::{compare, grid_trace, objects, octree, octree_view};
-use illum::{image, light, measure, raster, ray, scene, shading, spec};
+use illum::{image, light, measure, radiosity, raster, ray, scene, shading, spec};
 use std::path::PathBuf;
 use ts_rs::{Config, TS};
 
@@ -54,6 +54,17 @@ fn typescript() -> String {
         octree_view::OctreeViewRequest, octree::OctNode, octree::OctreeStats,
         objects::Octahedron, octree_view::LeafVisit, octree_view::ViewHit,
         octree_view::OctreeView,
+        radiosity::SolverKind, radiosity::form_factor::nusselt::Nusselt,
+        radiosity::form_factor::hemicube::HemicubeStats,
+        catalog::Problem, catalog::RadiosityScene, catalog::FormFactorKind, catalog::Orbit,
+        catalog::Interpolation, catalog::Shown, catalog::RadiosityView,
+        catalog::RadiositySceneStats, catalog::SolveRequest, catalog::SolveProgress,
+        catalog::SolveSummary, catalog::StepRecord, catalog::StepsTrace,
+        catalog::ConvergencePoint, catalog::HemicubeRequest, catalog::HemicubeStatsView,
+        catalog::FormFactorShare, catalog::MatrixRequest, catalog::MatrixStats,
+        catalog::FormFactorRequest, catalog::PlacedPatch, catalog::FormFactorAnswer,
+        catalog::MethodResult, catalog::PairGeometry, catalog::Polyline, catalog::PickRequest,
+        catalog::PickAnswer, catalog::LinksRequest, catalog::LinksAnswer, catalog::LinkLine,
     ];
     let mut out = String::from(
         "// Generated from the Rust types of the core by `cargo test -p illum --test generated`\n\

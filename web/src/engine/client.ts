@@ -83,6 +83,9 @@ export interface RenderOptions {
   /** Bands to split into: 'auto' (one per worker for large frames of scenes that support it). */
   bands?: number | 'auto';
   onProgress?: (done: number, total: number) => void;
+  /** Runs every band on the worker of this affinity, whose session holds what the scene needs
+   * (a solve advanced by `stepped` calls with the same affinity). */
+  affinity?: string;
   /** Awaited before the bands are queued. */
   gate?: Gate;
 }
@@ -204,7 +207,7 @@ export class Engine {
     options.onProgress?.(0, bands.length);
     const replies = await Promise.all(
       bands.map((rows) =>
-        this.submit(channel, generation, { kind: 'render', scene, params, width, height, rows: bands.length > 1 ? rows : undefined }).then((r) => {
+        this.submit(channel, generation, { kind: 'render', scene, params, width, height, rows: bands.length > 1 ? rows : undefined }, options.affinity).then((r) => {
           options.onProgress?.(++done, bands.length);
           return r as RenderReply;
         }),
@@ -227,10 +230,31 @@ export class Engine {
     };
   }
 
-  async trace<T = unknown>(channel: string, name: string, params: unknown, gate?: Gate): Promise<T> {
-    const r = await this.request(channel, { kind: 'trace', name, params }, gate);
+  /** Runs trace `name`; with an `affinity`, on the worker of that affinity (whose session holds
+   * what the trace builds on). */
+  async trace<T = unknown>(channel: string, name: string, params: unknown, affinity?: string, gate?: Gate): Promise<T> {
+    const generation = this.begin(channel);
+    const held = this.hold(channel, generation, gate);
+    if (held) await held;
+    const r = await this.submit(channel, generation, { kind: 'trace', name, params }, affinity);
     if (r.kind !== 'trace') throw new Error('engine: unexpected reply');
     return r.data as T;
+  }
+
+  /** Repeats trace `name` on one worker (the session keeps the work between requests) until a
+   * reply says `finished`; `onStep` sees every reply. A newer request on the channel stops it
+   * between requests, and the work done so far stays in that worker's session. */
+  async stepped<T extends { finished: boolean }>(channel: string, name: string, params: unknown, affinity: string, onStep?: (t: T) => void, gate?: Gate): Promise<T> {
+    const generation = this.begin(channel);
+    for (;;) {
+      const held = this.hold(channel, generation, gate);
+      if (held) await held;
+      const r = await this.submit(channel, generation, { kind: 'trace', name, params }, affinity);
+      if (r.kind !== 'trace') throw new Error('engine: unexpected reply');
+      const t = r.data as T;
+      onStep?.(t);
+      if (t.finished) return t;
+    }
   }
 
   /** Runs an experiment step by step on one worker (its run lives in that worker's session);
@@ -348,7 +372,8 @@ export interface EngineApi {
   onCrash(listener: (message: string) => void): () => void;
   request(channel: string, request: Request): Promise<Reply>;
   render(channel: string, scene: string, params: unknown, width: number, height: number, options?: RenderOptions): Promise<RenderResult>;
-  trace<T = unknown>(channel: string, name: string, params: unknown): Promise<T>;
+  trace<T = unknown>(channel: string, name: string, params: unknown, affinity?: string): Promise<T>;
+  stepped<T extends { finished: boolean }>(channel: string, name: string, params: unknown, affinity: string, onStep?: (t: T) => void): Promise<T>;
   experiment(channel: string, name: string, params: unknown, onStep?: (c: Curve) => void): Promise<Curve>;
   sanitize<T = Record<string, unknown>>(name: string, raw: unknown): Promise<Sanitized<T>>;
   cancel(channel: string): void;
@@ -363,8 +388,11 @@ export function gated(e: Engine, gate: Gate): EngineApi {
     onCrash: (l) => e.onCrash(l),
     request: (c, r) => e.request(c, r, gate),
     render: (c, scene, p, w, h, o = {}) => e.render(c, scene, p, w, h, { ...o, gate }),
-    trace<T>(c: string, n: string, p: unknown) {
-      return e.trace<T>(c, n, p, gate);
+    trace<T>(c: string, n: string, p: unknown, affinity?: string) {
+      return e.trace<T>(c, n, p, affinity, gate);
+    },
+    stepped<T extends { finished: boolean }>(c: string, n: string, p: unknown, affinity: string, onStep?: (t: T) => void) {
+      return e.stepped<T>(c, n, p, affinity, onStep, gate);
     },
     experiment: (c, n, p, onStep) => e.experiment(c, n, p, onStep, gate),
     sanitize<T>(n: string, raw: unknown) {

@@ -32,4 +32,10 @@ export const registry: Record<string, () => Promise<{ mount: MountFn }>> = {
   'accel-compare': () => import('../widgets/accel-compare'),
   'grid-traversal': () => import('../widgets/grid-traversal'),
   'octree-view': () => import('../widgets/octree-view'),
+  'radiosity-scene': () => import('../widgets/radiosity-scene'),
+  'form-factor': () => import('../widgets/form-factor'),
+  'hemicube': () => import('../widgets/hemicube'),
+  'radiosity-matrix': () => import('../widgets/radiosity-matrix'),
+  'gather-vs-shoot': () => import('../widgets/gather-vs-shoot'),
+  'radiosity-aspects': () => import('../widgets/radiosity-aspects'),
 };

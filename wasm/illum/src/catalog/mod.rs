@@ -8,11 +8,19 @@
 //! references) between requests, so dragging a light does not rebuild the teapot.
 
 mod accel;
+mod radiosity;
 mod scenes;
 mod session;
 mod traces;
 
 pub use accel::{AccelCompare, Pick, Raycast, RaycastStats, RaycastWork};
+pub use radiosity::{
+    ConvergencePoint, FormFactorAnswer, FormFactorKind, FormFactorRequest, FormFactorShare,
+    HemicubeRequest, HemicubeStatsView, Interpolation, LinkLine, LinksAnswer, LinksRequest,
+    MatrixRequest, MatrixStats, MethodResult, Orbit, PairGeometry, PickAnswer, PickRequest,
+    PlacedPatch, Polyline, Problem, RadiosityScene, RadiositySceneStats, RadiosityView, Shown,
+    SolveProgress, SolveRequest, SolveSummary, StepRecord, StepsTrace,
+};
 pub use scenes::{
     CompareStats, MethodStats, PolygonStats, SceneFile, SceneFileStats, ShadingCompare,
 };
@@ -215,9 +223,11 @@ pub fn catalog() -> &'static Catalog {
     static CATALOG: OnceLock<Catalog> = OnceLock::new();
     CATALOG.get_or_init(|| {
         let mut scenes = scenes::all();
-        scenes.extend(accel::scenes());
         let mut traces = traces::all();
+        scenes.extend(accel::scenes());
         traces.extend(accel::traces());
+        scenes.extend(radiosity::scenes());
+        traces.extend(radiosity::traces());
         Catalog {
             scenes,
             traces,
