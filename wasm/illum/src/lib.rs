@@ -5,6 +5,7 @@
 //! compared against a reference. Every public function has a finite answer or an [`Error`].
 
 pub mod catalog;
+pub mod diagram;
 pub mod error;
 pub mod geometry;
 pub mod image;

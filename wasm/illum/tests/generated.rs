@@ -5,7 +5,7 @@
 
 use illum::catalog::{self, catalog};
 use illum::raster::{gouraud, phong, profile};
-use illum::{image, light, measure, raster, scene, shading, spec};
+use illum::{diagram, image, light, measure, raster, scene, shading, spec};
 use std::path::PathBuf;
 use ts_rs::{Config, TS};
 
@@ -24,8 +24,9 @@ fn typescript() -> String {
     let cfg = &cfg;
     let parts = decls![cfg;
         spec::Kind, spec::Field, spec::Variant,
-        shading::Rgb, shading::Material, shading::Specular,
-        light::Light,
+        shading::Rgb, shading::Material, shading::Specular, shading::Medium, shading::fit::Fit,
+        light::Light, light::Attenuation, light::Sampling, image::Tone, scene::Fog,
+        diagram::Label, scene::spheres::BallStats,
         raster::Camera, raster::Shading, raster::Options, raster::Stats,
         gouraud::Vertex, gouraud::Evaluation, gouraud::Pixel, gouraud::EdgeTerms,
         gouraud::PixelTerms, gouraud::ScanlineTerms, gouraud::Trace, gouraud::Gouraud,
@@ -45,6 +46,17 @@ fn typescript() -> String {
         catalog::GouraudRequest, catalog::NormalsRequest, catalog::ProfileRequest,
         catalog::LambertLight, catalog::HighlightLight, catalog::LightAnswer,
         catalog::TessellationRequest, catalog::MeshData,
+        catalog::TeapotTerms, catalog::ToneWork, catalog::TermsStats, catalog::BuildUp,
+        catalog::BuildUpWork, catalog::BuildUpStats, catalog::AmbientScene, catalog::AmbientObject,
+        catalog::AmbientStats, catalog::IncidenceScene, catalog::IncidenceStats,
+        catalog::AngleRequest, catalog::AngleAnswer, catalog::LambertCurveRequest,
+        catalog::CurvePoint, catalog::LambertCurve, catalog::CosPower, catalog::CosPowerCurve,
+        catalog::CosPowerCurves, catalog::FresnelCurves, catalog::FresnelCurve,
+        catalog::FresnelCurveSet, catalog::SphereLighting, catalog::SpheresStats,
+        catalog::DiffuseRow, catalog::Highlight, catalog::SpecularTable, catalog::FresnelSphere,
+        catalog::BlinnExponent, catalog::PhongBlinn, catalog::PhongBlinnStats,
+        catalog::SpecularVectors, catalog::VectorStats, catalog::Aim, catalog::SphereLight,
+        catalog::BlinnFitRequest,
     ];
     let mut out = String::from(
         "// Generated from the Rust types of the core by `cargo test -p illum --test generated`\n\

@@ -7,10 +7,12 @@
 //! Requests run in a [`Session`], which keeps what is expensive to build (meshes, experiment
 //! references) between requests, so dragging a light does not rebuild the teapot.
 
+mod illumination;
 mod scenes;
 mod session;
 mod traces;
 
+pub use illumination::*;
 pub use scenes::{
     CompareStats, MethodStats, PolygonStats, SceneFile, SceneFileStats, ShadingCompare,
 };
@@ -212,10 +214,13 @@ fn merge(value: &mut Value, fixed: &Value) {
 pub fn catalog() -> &'static Catalog {
     static CATALOG: OnceLock<Catalog> = OnceLock::new();
     CATALOG.get_or_init(|| {
-        let scenes = scenes::all();
+        let mut scenes = scenes::all();
+        scenes.extend(illumination::scenes());
+        let mut traces = traces::all();
+        traces.extend(illumination::traces());
         Catalog {
             scenes,
-            traces: traces::all(),
+            traces,
             experiments: crate::measure::experiments::all()
                 .into_iter()
                 .map(|e| ExperimentInfo {

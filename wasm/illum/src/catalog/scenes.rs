@@ -56,7 +56,7 @@ pub(super) fn all() -> Vec<SceneEntry> {
     ]
 }
 
-fn stats_value(s: &impl Serialize) -> Result<Value, Error> {
+pub(super) fn stats_value(s: &impl Serialize) -> Result<Value, Error> {
     serde_json::to_value(s).map_err(|e| Error::Invalid(e.to_string()))
 }
 
@@ -70,7 +70,7 @@ fn lambert(_: &mut Session, p: LambertSphere, screen: &Screen) -> Result<Rendere
 
 /// The tessellation of `object`, built once per session and kept while only lights, camera or
 /// material change.
-fn mesh_of(session: &mut Session, object: &Object) -> Result<Rc<Mesh>, Error> {
+pub(super) fn mesh_of(session: &mut Session, object: &Object) -> Result<Rc<Mesh>, Error> {
     session.cached(&format!("mesh:{}", object.mesh_key()), || {
         object.tessellate()
     })
@@ -88,7 +88,10 @@ pub struct PolygonStats {
 }
 
 /// A renderer for `screen` kept in the session, so that frame after frame reuses its buffers.
-fn renderer_for(session: &mut Session, screen: &Screen) -> Result<Rc<RefCell<Renderer>>, Error> {
+pub(super) fn renderer_for(
+    session: &mut Session,
+    screen: &Screen,
+) -> Result<Rc<RefCell<Renderer>>, Error> {
     let rows = screen.rows()?;
     let key = format!(
         "renderer:{}x{}:{}-{}",

@@ -232,7 +232,7 @@ fn profile_trace(session: &mut Session, p: ProfileRequest) -> Result<Profile, Er
 }
 
 /// A pixel position `(x, y)` (fractional, y down) on a `width × height` image.
-fn pixel_fields() -> Vec<crate::spec::Field> {
+pub(super) fn pixel_fields() -> Vec<crate::spec::Field> {
     let side = crate::image::MAX_SIDE as u64;
     vec![
         field("width", integer(1, side)),

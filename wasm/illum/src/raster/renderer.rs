@@ -322,6 +322,12 @@ impl Renderer {
         rgb_image(self.width, self.rows.len(), &self.intensity)
     }
 
+    /// The band's intensities as pixels shown with `tone`, and how many pixels have a channel
+    /// above 1 (those that clamping clips).
+    pub fn to_image_tone(&self, tone: crate::image::Tone) -> (RgbaImage, u64) {
+        crate::image::from_rgb_tone(self.width, self.rows.len(), &self.intensity, tone)
+    }
+
     /// Draws `mesh` with the material `material` into the buffers (call [`Renderer::clear`]
     /// first for a new frame).
     ///

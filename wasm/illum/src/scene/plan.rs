@@ -70,10 +70,14 @@ pub fn plan(scene: &Scene) -> Plan {
         }
     };
     let diffuse = pass("diffuse", "k_d", materials.iter().any(|m| m.kd.max() > 0.0));
+    // A material whose specular coefficient is its medium's W(θ) has a specular term whatever its
+    // k_s.
     let specular = pass(
         "specular",
         "k_s",
-        materials.iter().any(|m| m.ks.max() > 0.0),
+        materials
+            .iter()
+            .any(|m| m.ks.max() > 0.0 || m.fresnel != crate::shading::Medium::None),
     );
     Plan {
         diffuse,

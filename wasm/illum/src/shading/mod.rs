@@ -5,6 +5,7 @@
 pub mod ambient;
 pub mod colour;
 pub mod experiments;
+pub mod fit;
 pub mod fresnel;
 pub mod lambert;
 pub mod material;

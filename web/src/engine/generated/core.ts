@@ -22,6 +22,35 @@ fresnel: Medium, };
 
 export type Specular = "blinn" | "phong";
 
+export type Medium = "none" | "glass" | "water" | "diamond" | "gold" | "silver" | "aluminium" | "copper";
+
+export type Fit = { 
+/**
+ * The Phong exponent n.
+ */
+phong_ns: number, 
+/**
+ * The fitted Blinn exponent n' and the RMSE of `(N·H)^n'` against `(V·R)^n` over the lit
+ * samples.
+ */
+blinn_ns: number, rmse: number, 
+/**
+ * The classic rule: `4n` and its RMSE.
+ */
+classic_ns: number, classic_rmse: number, 
+/**
+ * The same exponent `n` unchanged, and its RMSE.
+ */
+same_rmse: number, 
+/**
+ * `n'/n` (4 for the classic rule; 0 when n = 0).
+ */
+factor: number, 
+/**
+ * Lit samples compared.
+ */
+samples: number, };
+
 export type Light = { "type": "directional", direction: [number, number, number], intensity: Rgb, } | { "type": "point", position: [number, number, number], intensity: Rgb, attenuation: Attenuation, } | { "type": "spot", position: [number, number, number], direction: [number, number, number], intensity: Rgb, 
 /**
  * Warn's exponent p: large for a tight beam.
@@ -31,6 +60,44 @@ exponent: number,
  * Half-angle of the cone in degrees.
  */
 cutoff_deg: number, attenuation: Attenuation, } | { "type": "area", corner: [number, number, number], u: [number, number, number], v: [number, number, number], intensity: Rgb, samples: number, sampling: Sampling, };
+
+export type Attenuation = [number, number, number];
+
+export type Sampling = "stratified" | "random" | "regular";
+
+export type Tone = "clamp" | "reinhard";
+
+export type Fog = { colour: Rgb, density: number, };
+
+export type Label = { text: string, x: number, y: number, colour: string, };
+
+export type BallStats = { 
+/**
+ * The material's largest `k_d`, `k_s` channel and its `n_s`.
+ */
+kd: number, ks: number, ns: number, specular: Specular, fresnel: Medium, 
+/**
+ * The largest channel of the intensity over the sphere, and the mean intensity (mean of the
+ * channels) over it.
+ */
+peak: number, mean: number, 
+/**
+ * The largest channel of the specular term alone.
+ */
+peak_specular: number, 
+/**
+ * Pixels where the specular term is at least half its peak: the highlight's area (0 when the
+ * peak is below one 8-bit step, 1/255, so an invisible highlight has no area).
+ */
+highlight_pixels: number, covered_pixels: number, 
+/**
+ * Pixels with a channel above 1 (clipped when shown clamped).
+ */
+clipped_pixels: number, 
+/**
+ * Passes this sphere's plan left out.
+ */
+skipped: Array<Skipped>, };
 
 export type Camera = { position: [number, number, number], look_at: [number, number, number], up: [number, number, number], fov_deg: number, near: number, };
 
@@ -418,3 +485,188 @@ point: [number, number, number] | null, normal: [number, number, number] | null,
 export type TessellationRequest = { scene: PolygonScene, };
 
 export type MeshData = { positions: Array<number>, normals: Array<number>, indices: Array<number>, };
+
+export type TeapotTerms = { scene: PolygonScene, ambient: boolean, diffuse: boolean, specular: boolean, tone: Tone, };
+
+export type ToneWork = { clipped_pixels: number, triangles: number, 
+/**
+ * Zero-area triangles (in view space), skipped.
+ */
+degenerate: number, back_facing_culled: number, 
+/**
+ * Triangles entirely behind the near plane, skipped.
+ */
+behind_near: number, 
+/**
+ * Triangles cut by the near plane.
+ */
+near_clipped: number, 
+/**
+ * Pixel centres covered (before the depth test).
+ */
+fragments: number, depth_rejected: number, 
+/**
+ * Evaluations of the illumination model per polygon (flat), vertex (Gouraud) and pixel
+ * (Phong, exact).
+ */
+polygon_shadings: number, vertex_shadings: number, pixel_shadings: number, };
+
+export type TermsStats = { shading: Shading, triangles: number, lights: number, ambient: boolean, diffuse: boolean, specular: boolean, tone: Tone, work: ToneWork, skipped: Array<Skipped>, };
+
+export type BuildUp = { scene: PolygonScene, tone: Tone, };
+
+export type BuildUpWork = { clipped_ambient: number, clipped_diffuse: number, clipped_full: number, triangles: number, 
+/**
+ * Zero-area triangles (in view space), skipped.
+ */
+degenerate: number, back_facing_culled: number, 
+/**
+ * Triangles entirely behind the near plane, skipped.
+ */
+behind_near: number, 
+/**
+ * Triangles cut by the near plane.
+ */
+near_clipped: number, 
+/**
+ * Pixel centres covered (before the depth test).
+ */
+fragments: number, depth_rejected: number, 
+/**
+ * Evaluations of the illumination model per polygon (flat), vertex (Gouraud) and pixel
+ * (Phong, exact).
+ */
+polygon_shadings: number, vertex_shadings: number, pixel_shadings: number, };
+
+export type BuildUpStats = { shading: Shading, triangles: number, lights: number, tone: Tone, work: BuildUpWork, 
+/**
+ * What the whole model's plan left out.
+ */
+skipped: Array<Skipped>, };
+
+export type AmbientScene = { ia: number, teapot_ka: number, cone_ka: number, shading: Shading, tone: Tone, };
+
+export type AmbientObject = { name: string, ka: number, ambient: number, };
+
+export type AmbientStats = { objects: Array<AmbientObject>, triangles: number, tone: Tone, work: ToneWork, skipped: Array<Skipped>, };
+
+export type IncidenceScene = { theta_deg: number, kd: number, il: number, };
+
+export type IncidenceStats = { theta_deg: number, cos_theta: number, 
+/**
+ * `max(0, N·L)`.
+ */
+n_dot_l: number, 
+/**
+ * `I = k_d·I_l·max(0, cos θ)`.
+ */
+intensity: number, 
+/**
+ * The lit strip's width in beam widths, `1/cos θ` (none when the light comes from behind).
+ */
+footprint: number | null, 
+/**
+ * Labels of the diagram, then of the patch.
+ */
+labels: Array<Label>, patch_labels: Array<Label>, };
+
+export type AngleRequest = { width: number, height: number, x: number, y: number, };
+
+export type AngleAnswer = { theta_deg: number, };
+
+export type LambertCurveRequest = { kd: number, il: number, theta_deg: number, step_deg: number, };
+
+export type CurvePoint = { x: number, y: number, };
+
+export type LambertCurve = { theta_deg: Array<number>, cos: Array<number>, intensity: Array<number>, at: CurvePoint, };
+
+export type CosPower = { ns: Array<number>, step_deg: number, };
+
+export type CosPowerCurve = { ns: number, values: Array<number>, 
+/**
+ * The half-width: the angle where the lobe falls to 1/2, `acos(2^(−1/n))` (90° for n = 0,
+ * where the lobe is 1 everywhere).
+ */
+half_width_deg: number, };
+
+export type CosPowerCurves = { phi_deg: Array<number>, curves: Array<CosPowerCurve>, };
+
+export type FresnelCurves = { media: Array<Medium>, inside: boolean, step_deg: number, };
+
+export type FresnelCurve = { name: string, metal: boolean, 
+/**
+ * Whether the light arrives from inside (dielectrics only; metals are always seen from air).
+ */
+inside: boolean, exact: Array<number>, schlick: Array<number>, exact_rgb: Array<[number, number, number]>, 
+/**
+ * Dielectrics: the Brewster angle `atan(n₂/n₁)`, where the p-polarized reflection vanishes.
+ */
+brewster_deg: number | null, 
+/**
+ * From inside: the critical angle `asin(n₂/n₁)`, past which the reflection is total.
+ */
+critical_deg: number | null, };
+
+export type FresnelCurveSet = { theta_deg: Array<number>, media: Array<FresnelCurve>, };
+
+export type SphereLighting = { ia: number, il: number, direction: [number, number, number], };
+
+export type SpheresStats = { spheres: Array<BallStats>, 
+/**
+ * Clipped pixels over all images.
+ */
+clipped_pixels: number, tone: Tone, 
+/**
+ * Rows and columns of a table (a row: 1 × the number of spheres).
+ */
+rows: number, columns: number, };
+
+export type DiffuseRow = { kd: Array<number>, ka: number, lighting: SphereLighting, tone: Tone, };
+
+export type Highlight = { dull_ns: number, shiny_ns: number, ka: number, kd: number, ks: number, specular_term: boolean, model: Specular, lighting: SphereLighting, tone: Tone, };
+
+export type SpecularTable = { ks: Array<number>, ns: Array<number>, ka: number, kd: number, model: Specular, lighting: SphereLighting, tone: Tone, };
+
+export type FresnelSphere = { medium: Medium, ns: number, ka: number, kd: number, lighting: SphereLighting, tone: Tone, };
+
+export type BlinnExponent = "fitted" | "classic" | "same" | "custom";
+
+export type PhongBlinn = { ns: number, blinn: BlinnExponent, blinn_ns: number, ka: number, kd: number, ks: number, lighting: SphereLighting, gain: number, tone: Tone, };
+
+export type PhongBlinnStats = { phong_ns: number, blinn_ns: number, blinn: BlinnExponent, fit: Fit, 
+/**
+ * Phong's sphere, then Blinn's.
+ */
+spheres: Array<BallStats>, 
+/**
+ * Blinn's image against Phong's, over the sphere: RMSE and largest difference (of any
+ * channel).
+ */
+rmse: number, max_difference: number, tone: Tone, };
+
+export type SpecularVectors = { scene: PhongBlinn, side: number, x: number, y: number, };
+
+export type VectorStats = { 
+/**
+ * Whether the pixel shows the sphere (otherwise only `labels` and the exponents are set).
+ */
+hit: boolean, point: [number, number, number] | null, n: [number, number, number] | null, l: [number, number, number] | null, v: [number, number, number] | null, r: [number, number, number] | null, 
+/**
+ * `None` where `L = −V`.
+ */
+h: [number, number, number] | null, n_dot_l: number | null, v_dot_r: number | null, n_dot_h: number | null, 
+/**
+ * φ, the angle between V and R, and the angle between N and H, in degrees.
+ */
+phi_deg: number | null, half_deg: number | null, 
+/**
+ * The terms at the point: `k_a·I_a`, `k_d·I_l·(N·L)`, Phong's `k_s·I_l·(V·R)^n` and Blinn's
+ * `k_s·I_l·(N·H)^n'`.
+ */
+ambient: number | null, diffuse: number | null, phong: number | null, blinn: number | null, phong_ns: number, blinn_ns: number, labels: Array<Label>, };
+
+export type Aim = "brightest" | "highlight";
+
+export type SphereLight = { width: number, height: number, x: number, y: number, aim: Aim, };
+
+export type BlinnFitRequest = { ns: number, light: [number, number, number], grid: number, };
