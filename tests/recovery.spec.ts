@@ -85,7 +85,106 @@ const cases: Case[] = [
     after: (root) => slider(root, 'i2', '0.7'),
     recovered: (s) => s.tri[1].i === 0.7,
   },
+  ...illuminationCases(),
 ];
+
+/** The illumination widgets of slides 0–20. */
+function illuminationCases(): Case[] {
+  const click = (sel: string) => (root: Locator) => root.locator(sel).click();
+  const pick = (param: string, value: string) => async (root: Locator) => void (await root.locator(`select[data-param=${param}]`).selectOption(value));
+  return [
+    {
+      widget: 'illumination-teapot',
+      slide: 0,
+      canvas: 'canvas[data-role=image]',
+      first: click('button[data-param=specular]'),
+      landed: (s) => s.specular === false,
+      second: click('button[data-param=diffuse]'),
+      after: click('button[data-param=flat]'),
+      recovered: (s) => s.scene.shading === 'flat',
+    },
+    {
+      widget: 'ambient-scene',
+      slide: 4,
+      canvas: 'canvas[data-role=image]',
+      first: (root) => slider(root, 'ia', '0.5'),
+      landed: (s) => s.ia === 0.5,
+      second: (root) => slider(root, 'teapot_ka', '0.3'),
+      after: (root) => slider(root, 'cone_ka', '0.7'),
+      recovered: (s) => s.cone_ka === 0.7,
+    },
+    {
+      widget: 'incidence',
+      slide: 6,
+      canvas: 'canvas[data-role=patch]',
+      first: (root) => slider(root, 'theta_deg', '20'),
+      landed: (s) => s.theta_deg === 20,
+      second: (root) => slider(root, 'kd', '0.5'),
+      after: (root) => slider(root, 'il', '2'),
+      recovered: (s) => s.il === 2,
+    },
+    {
+      widget: 'diffuse-row',
+      slide: 9,
+      canvas: 'canvas[data-index="3"]',
+      first: (root) => slider(root, 'ia', '0.3'),
+      landed: (s) => s.lighting.ia === 0.3,
+      second: (root) => slider(root, 'il', '2'),
+      after: (root) => slider(root, 'ka', '0.5'),
+      recovered: (s) => s.ka === 0.5,
+    },
+    {
+      widget: 'highlight',
+      slide: 12,
+      canvas: 'canvas[data-index="1"]',
+      first: (root) => slider(root, 'ks', '0.3'),
+      landed: (s) => s.ks === 0.3,
+      second: (root) => slider(root, 'kd', '0.2'),
+      after: (root) => slider(root, 'ks', '0.8'),
+      recovered: (s) => s.ks === 0.8,
+    },
+    {
+      widget: 'fresnel',
+      slide: 16,
+      canvas: 'canvas[data-index="0"]',
+      first: pick('medium', 'water'),
+      landed: (s) => s.medium === 'water',
+      second: (root) => slider(root, 'ns', '2'),
+      after: pick('medium', 'diamond'),
+      recovered: (s) => s.medium === 'diamond',
+    },
+    {
+      widget: 'phong-blinn',
+      slide: 17,
+      canvas: 'canvas[data-role=blinn]',
+      first: pick('blinn', 'same'),
+      landed: (s) => s.blinn === 'same',
+      second: (root) => slider(root, 'ks', '0.3'),
+      after: (root) => slider(root, 'ks', '0.9'),
+      recovered: (s) => s.ks === 0.9,
+    },
+    {
+      widget: 'specular-table',
+      slide: 18,
+      canvas: 'canvas[data-index="0"]',
+      first: (root) => slider(root, 'kd', '0.6'),
+      landed: (s) => s.kd === 0.6,
+      second: (root) => slider(root, 'il', '2'),
+      after: (root) => slider(root, 'kd', '0.1'),
+      recovered: (s) => s.kd === 0.1,
+    },
+    {
+      widget: 'build-up',
+      slide: 20,
+      canvas: 'canvas[data-index="2"]',
+      first: click('button[data-param="1"]'),
+      landed: (s) => s.lights[1] === false,
+      second: click('button[data-param="2"]'),
+      after: click('button[data-param="0"]'),
+      recovered: (s) => s.lights[0] === false,
+    },
+  ];
+}
 
 const state = async (root: Locator) => JSON.parse((await root.getAttribute('data-state')) ?? 'null');
 const restarts = (page: Page) => page.evaluate(() => (window as any).illum.engine.stats.restarts as number);
@@ -147,7 +246,12 @@ test('after a panic every widget kind starts afresh on its slide', async ({ page
   await page.goto('./#/10');
   await expect(page.locator('[data-widget=lambert-sphere]')).toHaveAttribute('data-ready', 'true');
   await page.evaluate(() => (window as any).illum.testPanic('boom'));
-  for (const [n, id] of [[22, 'shading-compare'], [26, 'gouraud-stepper'], [29, 'mach-bands'], [33, 'phong-normals'], [34, 'gouraud-highlight']] as const) {
+  const kinds = [
+    [22, 'shading-compare'], [26, 'gouraud-stepper'], [29, 'mach-bands'], [33, 'phong-normals'], [34, 'gouraud-highlight'],
+    [0, 'illumination-teapot'], [4, 'ambient-scene'], [6, 'incidence'], [9, 'diffuse-row'], [13, 'highlight'],
+    [16, 'fresnel'], [19, 'phong-blinn'], [18, 'specular-table'], [20, 'build-up'],
+  ] as const;
+  for (const [n, id] of kinds) {
     await page.goto(`./#/${n}`);
     const root = page.locator(`[data-widget=${id}]`);
     await expect(root).toHaveAttribute('data-ready', 'true');

@@ -13,8 +13,13 @@ for (const s of slides.filter((s) => s.widgets.length > 0)) {
       const ms = Number(await root.getAttribute('data-frame-ms'));
       expect(ms).toBeGreaterThan(0);
       JSON.parse((await root.getAttribute('data-state'))!);
-      for (const c of await root.locator('canvas').all()) await expect(c).toBeVisible();
-      expect(await distinctColours(page, `[data-widget="${id}"] canvas`)).toBeGreaterThan(16);
+      const canvases = await root.locator('canvas').all();
+      for (const c of canvases) await expect(c).toBeVisible();
+      // Some pictures are flat by design (a sphere with k_d = 0, silhouettes under ambient light
+      // only): the widget as a whole must show a real picture.
+      let most = 0;
+      for (let k = 0; k < canvases.length; k++) most = Math.max(most, await distinctColours(page, `[data-widget="${id}"] canvas >> nth=${k}`));
+      expect(most).toBeGreaterThan(16);
     }
     expect(problems.list).toEqual([]);
   });

@@ -181,6 +181,44 @@ try {
       : `three.js MeshPhongMaterial, same mesh, on ${teapot.peer.renderer}: frame ${fmt(peer)} frames → ours/peer = ${figures.teapot_phong_512.ratio_to_swiftshader}`,
   );
 
+  // 3b. The multi-light Blinn-Phong teapot of the illumination slides (illumination-teapot: three
+  //     directional lights, Blinn's (N·H)^n, Phong shading) at 512×512 while the key light moves;
+  //     the goal is 16 ms a frame (60 frames per second).
+  const multi = await page.evaluate(async ({ frames }) => {
+    const engine = window.illum.engine;
+    const base = await engine.sanitize('illumination-teapot', {});
+    const g = Object.assign(document.createElement('canvas'), { width: 512, height: 512 }).getContext('2d');
+    const out = { frame: [], core: [], lights: 0, triangles: 0, bands: 0 };
+    for (let i = 0; i < frames + 10; i++) {
+      const p = structuredClone(base.value);
+      const a = i * 0.05;
+      p.scene.illumination.lights[0].direction = [Math.cos(a) - 0.4, -1, 1.2 + 0.3 * Math.sin(a)];
+      const t0 = performance.now();
+      const r = await engine.render('bench', 'illumination-teapot', p, 512, 512);
+      g.putImageData(new ImageData(r.pixels, r.width, r.height), 0, 0);
+      if (i >= 10) {
+        out.frame.push(performance.now() - t0);
+        out.core.push(r.coreMs);
+      }
+      out.lights = r.stats.lights;
+      out.triangles = r.stats.triangles;
+      out.bands = r.bands;
+    }
+    return out;
+  }, { frames: FRAMES });
+  const multiSummary = summary(multi.frame);
+  figures.teapot_multilight_blinn_512 = {
+    median_ms: multiSummary?.median_ms ?? null,
+    min_ms: multiSummary?.min_ms ?? null,
+    max_ms: multiSummary?.max_ms ?? null,
+    core_median_ms: summary(multi.core)?.median_ms ?? null,
+    lights: multi.lights,
+    triangles: multi.triangles,
+    bands: multi.bands,
+    goal_ms: 16,
+  };
+  say(`multi-light Blinn-Phong teapot 512×512, ${multi.lights} lights, ${multi.triangles} triangles: frame ${fmt(multiSummary)} frames (goal ≤ 16 ms median); core ${fmt(summary(multi.core))}`);
+
   // 4. The shading-compare request (reference + flat, Gouraud, Phong with difference images).
   const compare = await page.evaluate(async ({ frames }) => {
     const out = [];

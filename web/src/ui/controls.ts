@@ -102,3 +102,25 @@ export function toggle(key: string, label: string, checked: boolean, onChange: (
     },
   };
 }
+
+/** A slider on a logarithmic scale (an exponent from 1 to 10⁴): the input moves log₁₀ of the
+ * value in `steps` steps per decade, and the value is rounded to three significant digits. */
+export function logSlider(spec: Omit<SliderSpec, 'step'> & { steps?: number }, onInput: (v: number) => void): { el: HTMLElement; set(v: number): void } {
+  const lg = (v: number) => Math.log10(Math.max(v, spec.min, 1e-9));
+  const round = (v: number) => Number(v.toPrecision(3));
+  const s = slider({ ...spec, min: lg(spec.min), max: lg(spec.max), step: 1 / (spec.steps ?? 50), value: lg(spec.value) }, (x) => {
+    const v = round(10 ** x);
+    out.textContent = String(v);
+    onInput(v);
+  });
+  const out = s.el.querySelector('output')!;
+  out.textContent = String(round(spec.value));
+  s.el.querySelector('input')!.dataset.scale = 'log';
+  return {
+    el: s.el,
+    set(v: number) {
+      s.set(lg(v));
+      out.textContent = String(round(v));
+    },
+  };
+}

@@ -8,6 +8,8 @@ export interface Series {
   y: (number | null)[];
   /** Draw as a staircase (a derivative, a piecewise-constant profile). */
   stepped?: boolean;
+  /** Draw dashed (a second form of the same curve: an approximation beside the exact one). */
+  dash?: boolean;
   /** Show a dot at every point. */
   points?: boolean;
   /** Index (into x/y) of the point to ring. */

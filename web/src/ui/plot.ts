@@ -1,7 +1,8 @@
 // Plots through uPlot, behind one small interface: several series on shared axes (linear or
 // logarithmic), lines or steps, a ring around a marked point (the current setting of an
 // error-against-run-time curve), dashed vertical rules at chosen x (events along the curve: a
-// kink, an edge crossing), and uPlot's cursor readout. Series may have different x values:
+// kink, an edge crossing), dashed series (an approximation beside the exact curve), and uPlot's
+// cursor readout. Series may have different x values:
 // they are merged onto one x axis and each series spans the gaps between its own points.
 
 import uPlot from 'uplot';
@@ -27,6 +28,9 @@ export interface PlotOptions {
   x: Axis;
   y: Axis;
   height?: number;
+  /** uPlot's legend with the cursor readout (default shown); many series may name themselves
+   * elsewhere. */
+  legend?: boolean;
 }
 
 const INK = '#c9ccd3';
@@ -57,7 +61,7 @@ export class Plot {
     this.rules = rules;
     const { x, y } = this.options;
     const data = align(series, x.log, y.log) as uPlot.AlignedData;
-    const shape = series.map((s) => `${s.label}|${s.colour}|${s.stepped}|${s.points}|${s.gaps}`).join(';');
+    const shape = series.map((s) => `${s.label}|${s.colour}|${s.stepped}|${s.points}|${s.gaps}|${s.dash}`).join(';');
     if (this.u && shape === this.shape) {
       this.u.setData(data);
       return;
@@ -75,7 +79,7 @@ export class Plot {
         ...this.size(),
         scales: { x: scale(x), y: scale(y) },
         axes: [axis(x), axis(y)],
-        legend: { show: true, live: true },
+        legend: { show: this.options.legend ?? true, live: true },
         cursor: { drag: { x: false, y: false } },
         series: [
           { label: x.label },
@@ -84,6 +88,7 @@ export class Plot {
             stroke: s.colour,
             width: 1.5,
             spanGaps: !s.gaps,
+            ...(s.dash ? { dash: [5, 4] } : {}),
             points: { show: s.points ?? !s.stepped, size: 5, fill: s.colour },
             ...(s.stepped ? { paths: uPlot.paths.stepped!({ align: 1 }) } : {}),
           })),

@@ -27,4 +27,13 @@ export const registry: Record<string, () => Promise<{ mount: MountFn }>> = {
   'phong-normals': () => import('../widgets/phong-normals'),
   'gouraud-stepper': () => import('../widgets/gouraud-stepper'),
   'mach-bands': () => import('../widgets/mach-bands'),
+  'illumination-teapot': () => import('../widgets/illumination-teapot'),
+  'ambient-scene': () => import('../widgets/ambient-scene'),
+  'incidence': () => import('../widgets/incidence'),
+  'diffuse-row': () => import('../widgets/diffuse-row'),
+  'highlight': () => import('../widgets/highlight'),
+  'fresnel': () => import('../widgets/fresnel'),
+  'phong-blinn': () => import('../widgets/phong-blinn'),
+  'specular-table': () => import('../widgets/specular-table'),
+  'build-up': () => import('../widgets/build-up'),
 };

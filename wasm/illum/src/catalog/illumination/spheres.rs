@@ -375,12 +375,12 @@ impl Default for FresnelSphere {
     fn default() -> Self {
         FresnelSphere {
             medium: Medium::Glass,
-            ns: 40.0,
+            ns: 20.0,
             ka: 0.1,
             kd: 0.2,
             lighting: SphereLighting {
                 ia: 1.0,
-                il: 1.0,
+                il: 2.0,
                 direction: [-0.55, 0.25, -0.8],
             },
             tone: Tone::Clamp,

@@ -1,0 +1,58 @@
+// The sphere images the illumination widgets show in rows and tables (each sphere one image of
+// the core's sphere scenes), their captions, and dragging on them: the core's `sphere-light`
+// query answers with the light that makes the point under the pointer brightest (L = N) or puts
+// the highlight there (L = 2(N·V)N − V); the pointer only names the pixel.
+
+import type { Aim, BallStats, LightAnswer } from '../engine/generated/core';
+import type { Image } from '../engine/protocol';
+import { onDrag, pointerFraction, putImage } from './canvas';
+import type { Kit } from './kit';
+
+export type Direction = [number, number, number];
+
+/** Fills `box` with `count` figures (canvas over caption) in `columns` columns; returns the
+ * canvases. Each figure carries `data-index`. */
+export function sphereFigures(box: HTMLElement, count: number, columns: number, side: number, label: (k: number) => string): HTMLCanvasElement[] {
+  box.classList.add('spheres');
+  box.style.setProperty('--cols', String(columns));
+  box.innerHTML = Array.from(
+    { length: count },
+    (_, k) => `<figure class="spheres-fig" data-index="${k}">
+      <canvas data-role="sphere" data-index="${k}" width="${side}" height="${side}" aria-label="${label(k)}"></canvas>
+      <figcaption data-role="caption" data-index="${k}">${label(k)}</figcaption></figure>`,
+  ).join('');
+  return [...box.querySelectorAll<HTMLCanvasElement>('canvas[data-role=sphere]')];
+}
+
+/** Puts the spheres' images on their canvases and `caption(stats)` under each. */
+export function showSpheres(box: HTMLElement, images: Image[], stats: BallStats[], caption: (s: BallStats, k: number) => string) {
+  images.forEach((img, k) => {
+    const c = box.querySelector<HTMLCanvasElement>(`canvas[data-index="${k}"]`);
+    if (c) putImage(c, img);
+    const cap = box.querySelector<HTMLElement>(`[data-role=caption][data-index="${k}"]`);
+    if (cap && stats[k]) {
+      cap.innerHTML = caption(stats[k], k);
+      cap.dataset.peak = String(stats[k].peak);
+      cap.dataset.mean = String(stats[k].mean);
+      cap.dataset.highlight = String(stats[k].highlight_pixels);
+    }
+  });
+}
+
+/** Dragging on any of `canvases` (sphere images `side` × `side`) asks the core for the light
+ * aimed at the pointer; `onLight` gets each answer. Returns the detacher. */
+export function dragSphereLight(kit: Kit, canvases: HTMLCanvasElement[], side: number, aim: Aim, onLight: (l: Direction) => void, onEnd: () => void = () => {}): () => void {
+  const channel = `${kit.root.dataset.widget}:light`;
+  const offs = canvases.map((c) =>
+    onDrag(
+      c,
+      async (ev) => {
+        const { fx, fy } = pointerFraction(c, ev);
+        const a = await kit.call(kit.ctx.engine.trace<LightAnswer>(channel, 'sphere-light', { width: side, height: side, x: fx * side, y: fy * side, aim }));
+        if (a?.light) onLight(a.light);
+      },
+      onEnd,
+    ),
+  );
+  return () => offs.forEach((off) => off());
+}
