@@ -5,8 +5,15 @@
 
 import type { Aim, BallStats, LightAnswer } from '../engine/generated/core';
 import type { Image } from '../engine/protocol';
-import { onDrag, pointerFraction, putImage } from './canvas';
+import { onDrag, pointerLocal, putImage } from './canvas';
 import type { Kit } from './kit';
+
+/** The pointer as a fraction of the canvas's size, from its position in the canvas's own CSS
+ * pixels (the deck's zoom divided out). */
+export function localFraction(el: HTMLElement, ev: PointerEvent): { fx: number; fy: number } {
+  const p = pointerLocal(el, ev);
+  return { fx: p.x / Math.max(el.offsetWidth, 1), fy: p.y / Math.max(el.offsetHeight, 1) };
+}
 
 export type Direction = [number, number, number];
 
@@ -47,7 +54,7 @@ export function dragSphereLight(kit: Kit, canvases: HTMLCanvasElement[], side: n
     onDrag(
       c,
       async (ev) => {
-        const { fx, fy } = pointerFraction(c, ev);
+        const { fx, fy } = localFraction(c, ev);
         const a = await kit.call(kit.ctx.engine.trace<LightAnswer>(channel, 'sphere-light', { width: side, height: side, x: fx * side, y: fy * side, aim }));
         if (a?.light) onLight(a.light);
       },

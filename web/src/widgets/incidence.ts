@@ -6,9 +6,10 @@
 
 import * as catalog from '../engine/catalog';
 import type { AngleAnswer, IncidenceScene, IncidenceStats, LambertCurve, LambertCurveRequest } from '../engine/generated/core';
-import { onDrag, pointerFraction } from '../ui/canvas';
+import { onDrag } from '../ui/canvas';
 import { slider } from '../ui/controls';
 import { putFigure } from '../ui/figure';
+import { localFraction } from '../ui/spheres';
 import { Kit } from '../ui/kit';
 import { Plot } from '../ui/plot';
 import type { MountFn } from '../ui/registry';
@@ -88,7 +89,7 @@ export const mount: MountFn = (root, ctx) => {
 
   kit.onDestroy(
     onDrag(diagram, async (ev) => {
-      const { fx, fy } = pointerFraction(diagram, ev);
+      const { fx, fy } = localFraction(diagram, ev);
       const a = await kit.call(ctx.engine.trace<AngleAnswer>('incidence:angle', 'incidence-angle', { width: W, height: H, x: fx * W, y: fy * H }));
       if (!a) return;
       state.theta_deg = Math.round(a.theta_deg * 10) / 10;

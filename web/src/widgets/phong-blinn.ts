@@ -6,12 +6,12 @@
 
 import * as catalog from '../engine/catalog';
 import type { BlinnExponent, PhongBlinn, PhongBlinnStats, VectorStats } from '../engine/generated/core';
-import { onDrag, pointerFraction, putImage } from '../ui/canvas';
+import { onDrag, putImage } from '../ui/canvas';
 import { logSlider, offered, select, slider } from '../ui/controls';
 import { putFigure } from '../ui/figure';
 import { Kit } from '../ui/kit';
 import type { MountFn } from '../ui/registry';
-import { dragSphereLight } from '../ui/spheres';
+import { dragSphereLight, localFraction } from '../ui/spheres';
 import { clippedNote, toneToggle } from '../ui/tone';
 import { frames, timing } from './illumination-common';
 import { fitText, layout, numbers } from './phong-blinn-view';
@@ -98,7 +98,7 @@ export const mount: MountFn = (root, ctx) => {
     const c = kit.q<HTMLCanvasElement>(role);
     kit.onDestroy(
       onDrag(c, (ev) => {
-        const { fx, fy } = pointerFraction(c, ev);
+        const { fx, fy } = localFraction(c, ev);
         state.probe = [fx * SIDE, fy * SIDE];
         kit.report(structuredClone(state));
         void probe();

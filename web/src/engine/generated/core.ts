@@ -24,6 +24,21 @@ export type Specular = "blinn" | "phong";
 
 export type Medium = "none" | "glass" | "water" | "diamond" | "gold" | "silver" | "aluminium" | "copper";
 
+export type ShadeWork = { 
+/**
+ * Light samples evaluated (one per light, n² per area light).
+ */
+light_samples: number, 
+/**
+ * Shadow feelers asked for.
+ */
+shadow_feelers: number, 
+/**
+ * Area-light samples whose feeler was left out because the whole light was known to be
+ * visible or hidden.
+ */
+feelers_saved: number, };
+
 export type Fit = { 
 /**
  * The Phong exponent n.
@@ -64,10 +79,6 @@ cutoff_deg: number, attenuation: Attenuation, } | { "type": "area", corner: [num
 export type Attenuation = [number, number, number];
 
 export type Sampling = "stratified" | "random" | "regular";
-
-export type Tone = "clamp" | "reinhard";
-
-export type Fog = { colour: Rgb, density: number, };
 
 export type Label = { text: string, x: number, y: number, colour: string, };
 
@@ -327,6 +338,8 @@ export type Object = { "type": "sphere", center: [number, number, number], radiu
 
 export type Normals = "surface" | "averaged";
 
+export type Fog = { colour: Rgb, density: number, };
+
 export type MeshKind = "teapot" | "sphere" | "cylinder";
 
 export type Framing = "square" | "wide";
@@ -397,6 +410,8 @@ diffuse_evaluations: number, };
 export type LambertStats = { width: number, height: number, samples_per_pixel: number, work: LambertWork, skipped: Array<Skipped>, };
 
 export type Rows = { begin: number, end: number, };
+
+export type Tone = "clamp" | "reinhard";
 
 export type Point = { setting: number, 
 /**
