@@ -145,3 +145,63 @@ fn zero_length_vectors_in_a_scene_file_name_their_field() {
     }
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn render_json_lists_the_passes_the_plan_left_out() {
+    let dir = std::env::temp_dir().join(format!("illum-plan-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let render = |scene: &str| {
+        let file = dir.join("scene.json");
+        std::fs::write(&file, scene).unwrap();
+        let out = dir.join("plan.png");
+        let (code, j, err) = run(&[
+            "render",
+            "--scene",
+            file.to_str().unwrap(),
+            "--width",
+            "32",
+            "--height",
+            "32",
+            "--out",
+            out.to_str().unwrap(),
+            "--json",
+        ]);
+        assert_eq!(code, Some(0), "{err}");
+        let skipped: Vec<(String, String)> = j["stats"]["skipped"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|s| {
+                (
+                    s["pass"].as_str().unwrap().to_string(),
+                    s["reason"].as_str().unwrap().to_string(),
+                )
+            })
+            .collect();
+        (skipped, j["stats"]["work"].clone())
+    };
+    // A spotlight at z = 5 aimed further up (+z) cannot reach the sphere at the origin; a point
+    // light of intensity 0 adds nothing; k_s = 0 everywhere leaves no specular pass. One sphere is
+    // convex and alone, so nothing can shadow it.
+    let lights = r#""lights": [
+        {"type": "spot", "position": [0, 0, 5], "direction": [0, 0, 1], "intensity": 1},
+        {"type": "directional", "direction": [0, 1, 1], "intensity": 0.8},
+        {"type": "point", "position": [3, 3, 3], "intensity": 0}],
+        "materials": {"m": {"ka": 0.1, "kd": 0.7, "ks": 0}}"#;
+    let sphere = r#"{"type": "sphere", "center": [0, 0, 0], "radius": 1, "material": "m"}"#;
+    let (one, work) = render(&format!(r#"{{{lights}, "objects": [{sphere}]}}"#));
+    let passes: Vec<&str> = one.iter().map(|(p, _)| p.as_str()).collect();
+    assert_eq!(passes, ["light 0", "light 2", "specular"], "{one:?}");
+    assert_eq!(one[0].1, "its cone reaches no object");
+    assert_eq!(one[1].1, "its intensity I_l is 0");
+    assert_eq!(one[2].1, "k_s = 0 on every surface");
+    assert!(work["pixel_shadings"].as_u64().unwrap() > 0, "{work}");
+    // A second object can cast a shadow: the polygon renderer says it leaves shadows out, and
+    // with k_s > 0 the specular pass runs.
+    let box_ = r#"{"type": "box", "min": [-3, -3, -3], "max": [-2, -2, -2], "material": "m"}"#;
+    let shiny = lights.replace(r#""ks": 0"#, r#""ks": 0.4"#);
+    let (two, _) = render(&format!(r#"{{{shiny}, "objects": [{sphere}, {box_}]}}"#));
+    let passes: Vec<&str> = two.iter().map(|(p, _)| p.as_str()).collect();
+    assert_eq!(passes, ["light 0", "light 2", "shadows"], "{two:?}");
+    std::fs::remove_dir_all(&dir).ok();
+}
