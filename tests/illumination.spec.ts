@@ -185,3 +185,23 @@ for (const l of links) {
     expect(problems.list).toEqual([]);
   });
 }
+
+test('fresnel: Schlick against the exact equations, error and time measured by the core', async ({ page, problems }) => {
+  const root = await open(page, 16, 'fresnel');
+  await expect.poll(async () => JSON.parse((await root.getAttribute('data-cost')) ?? '[]').length, { timeout: 20_000 }).toBe(2);
+  const cost = JSON.parse((await root.getAttribute('data-cost'))!) as { name: string; points: { setting: number; seconds: number; error: number }[] }[];
+  expect(cost.map((c) => c.name)).toEqual(['fresnel-glass', 'fresnel-gold']);
+  for (const c of cost) {
+    const [schlick, exact] = c.points;
+    expect([schlick.setting, exact.setting]).toEqual([1, 2]);
+    // The exact equations in f32 differ from f64 only by rounding; Schlick's curve is a
+    // visible approximation (for gold most of all, whose k it ignores).
+    expect(exact.error).toBeLessThan(1e-5);
+    expect(schlick.error).toBeGreaterThan(1e-3);
+    expect(schlick.error).toBeLessThan(0.5);
+    for (const p of c.points) expect(p.seconds).toBeGreaterThan(0);
+  }
+  await expect(root.locator('[data-role=cost-caption]')).toContainText('Schlick');
+  await expect(root.locator('[data-role=cost] canvas').first()).toBeVisible();
+  expect(problems.list).toEqual([]);
+});

@@ -73,7 +73,13 @@ export class Plot {
       const range = typeof r === 'function' ? (_: uPlot, min: number, max: number) => r(min, max) : r;
       return { time: false, distr: a.log ? 3 : 1, ...(range ? { range } : {}) };
     };
-    const axis = (a: Axis): uPlot.Axis => ({ label: a.label, stroke: INK, grid: { stroke: GRID }, ticks: { stroke: GRID }, size: 40, labelSize: 14 });
+    // A log axis spanning many decades: small and large ticks in powers of ten (uPlot's default
+    // rounds 1e-7 to "0").
+    const decade = (v: number) => (v === 0 || (Math.abs(v) >= 1e-3 && Math.abs(v) < 1e4) ? String(Number(v.toPrecision(3))) : v.toExponential(0));
+    const axis = (a: Axis): uPlot.Axis => ({
+      label: a.label, stroke: INK, grid: { stroke: GRID }, ticks: { stroke: GRID }, size: 40, labelSize: 14,
+      ...(a.log ? { values: (_: uPlot, splits: number[]) => splits.map((v) => (v == null ? '' : decade(v))) } : {}),
+    });
     this.u = new uPlot(
       {
         ...this.size(),

@@ -3,7 +3,8 @@
 // the core, with the chosen medium's Brewster angle (and, seen from inside, its critical angle:
 // total internal reflection beyond) marked. Below, a sphere whose specular coefficient is W(θ)
 // beside the same sphere with the constant k_s = W(0°): with the light from behind, the grazing
-// highlight is much brighter for dielectrics and about the same for metals.
+// highlight is much brighter for dielectrics and about the same for metals. Beside them, what
+// Schlick's approximation costs and saves against the exact equations (fresnel-cost.ts).
 
 import * as catalog from '../engine/catalog';
 import type { FresnelCurveSet, FresnelSphere, Medium, SpheresStats } from '../engine/generated/core';
@@ -12,6 +13,7 @@ import { Kit } from '../ui/kit';
 import { Plot, type Rule } from '../ui/plot';
 import type { MountFn } from '../ui/registry';
 import { dragSphereLight, showSpheres, sphereFigures } from '../ui/spheres';
+import { fresnelCost } from './fresnel-cost';
 import { clippedNote, toneToggle } from '../ui/tone';
 import { frames, timing } from './illumination-common';
 import './illumination.css';
@@ -31,7 +33,11 @@ export const mount: MountFn = (root, ctx) => {
     `<div class="il">
       <figure class="widget-plot"><div data-role="plot"></div>
         <figcaption data-role="plot-caption">W(θ) against the angle of incidence θ</figcaption></figure>
-      <div data-role="pair"></div>
+      <div class="il-main il-side">
+        <div data-role="pair"></div>
+        <figure class="widget-plot"><div data-role="cost"></div>
+          <figcaption class="il-note" data-role="cost-caption">Schlick against exact: error and time</figcaption></figure>
+      </div>
       <div data-role="chrome"></div>
       <div class="widget-controls" data-role="controls"></div>
     </div>`,
@@ -120,6 +126,7 @@ export const mount: MountFn = (root, ctx) => {
     build();
     void loop.changed(false);
     void curves();
+    fresnelCost(kit, kit.q('cost'), kit.q('cost-caption'));
   })();
 
   return { state: () => structuredClone(state), destroy: () => kit.destroy() };

@@ -2,7 +2,7 @@
 //! Coefficient"): how far the approximation is from the exact reflectance and what each costs per
 //! evaluation, for a dielectric and for a metal.
 
-use super::fresnel::Medium;
+use super::fresnel::{schlick_with_r0, Medium};
 use crate::measure::{Experiment, Metric, Values};
 
 /// Angles of incidence the reflectance is compared at: every degree from 0° to 90°.
@@ -23,12 +23,15 @@ pub fn fresnel_experiment(medium: Medium) -> Experiment {
             .collect()
     };
     let approximate = move |setting: f64| -> Values {
+        // Schlick's R₀ is the exact reflectance at normal incidence: computed once per sweep, as
+        // a renderer computes it once per material, not once per evaluation.
+        let r0 = medium.reflectance(1.0f32);
         cosines()
             .into_iter()
             .flat_map(|c| {
                 let c = c as f32;
                 let w = if setting < 1.5 {
-                    medium.schlick(c)
+                    std::array::from_fn(|k| schlick_with_r0(c, r0[k]))
                 } else {
                     medium.reflectance(c)
                 };
