@@ -99,9 +99,10 @@ function illuminationCases(): Case[] {
       canvas: 'canvas[data-role=image]',
       first: click('button[data-param=specular]'),
       landed: (s) => s.specular === false,
-      second: click('button[data-param=diffuse]'),
-      after: click('button[data-param=flat]'),
-      recovered: (s) => s.scene.shading === 'flat',
+      second: click('button[data-param=flat]'),
+      // Back on: under ambient light alone the shading method would not change a pixel.
+      after: click('button[data-param=specular]'),
+      recovered: (s) => s.specular === true && s.scene.shading === 'flat',
     },
     {
       widget: 'ambient-scene',
