@@ -6,7 +6,7 @@
 use illum::catalog::{self, catalog};
 use illum::raster::{gouraud, phong, profile};
 use illum::ray::accel::{compare, grid_trace, objects, octree, octree_view};
-use illum::{image, light, measure, radiosity, raster, ray, scene, shading, spec};
+use illum::{diagram, image, light, measure, radiosity, raster, ray, scene, shading, spec};
 use std::path::PathBuf;
 use ts_rs::{Config, TS};
 
@@ -26,7 +26,8 @@ fn typescript() -> String {
     let parts = decls![cfg;
         spec::Kind, spec::Field, spec::Variant,
         shading::Rgb, shading::Material, shading::Specular, shading::Medium, shading::ShadeWork,
-        light::Light, light::Attenuation, light::Sampling,
+        shading::fit::Fit, light::Light, light::Attenuation, light::Sampling, diagram::Label,
+        scene::spheres::BallStats,
         raster::Camera, raster::Shading, raster::Options, raster::Stats,
         gouraud::Vertex, gouraud::Evaluation, gouraud::Pixel, gouraud::EdgeTerms,
         gouraud::PixelTerms, gouraud::ScanlineTerms, gouraud::Trace, gouraud::Gouraud,
@@ -65,6 +66,17 @@ fn typescript() -> String {
         catalog::FormFactorRequest, catalog::PlacedPatch, catalog::FormFactorAnswer,
         catalog::MethodResult, catalog::PairGeometry, catalog::Polyline, catalog::PickRequest,
         catalog::PickAnswer, catalog::LinksRequest, catalog::LinksAnswer, catalog::LinkLine,
+        catalog::TeapotTerms, catalog::ToneWork, catalog::TermsStats, catalog::BuildUp,
+        catalog::BuildUpWork, catalog::BuildUpStats, catalog::AmbientScene, catalog::AmbientObject,
+        catalog::AmbientStats, catalog::IncidenceScene, catalog::IncidenceStats,
+        catalog::AngleRequest, catalog::AngleAnswer, catalog::LambertCurveRequest,
+        catalog::CurvePoint, catalog::LambertCurve, catalog::CosPower, catalog::CosPowerCurve,
+        catalog::CosPowerCurves, catalog::FresnelCurves, catalog::FresnelCurve,
+        catalog::FresnelCurveSet, catalog::SphereLighting, catalog::SpheresStats,
+        catalog::DiffuseRow, catalog::Highlight, catalog::SpecularTable, catalog::FresnelSphere,
+        catalog::BlinnExponent, catalog::PhongBlinn, catalog::PhongBlinnStats,
+        catalog::SpecularVectors, catalog::VectorStats, catalog::Aim, catalog::SphereLight,
+        catalog::BlinnFitRequest,
     ];
     let mut out = String::from(
         "// Generated from the Rust types of the core by `cargo test -p illum --test generated`\n\

@@ -38,4 +38,13 @@ export const registry: Record<string, () => Promise<{ mount: MountFn }>> = {
   'radiosity-matrix': () => import('../widgets/radiosity-matrix'),
   'gather-vs-shoot': () => import('../widgets/gather-vs-shoot'),
   'radiosity-aspects': () => import('../widgets/radiosity-aspects'),
+  'illumination-teapot': () => import('../widgets/illumination-teapot'),
+  'ambient-scene': () => import('../widgets/ambient-scene'),
+  'incidence': () => import('../widgets/incidence'),
+  'diffuse-row': () => import('../widgets/diffuse-row'),
+  'highlight': () => import('../widgets/highlight'),
+  'fresnel': () => import('../widgets/fresnel'),
+  'phong-blinn': () => import('../widgets/phong-blinn'),
+  'specular-table': () => import('../widgets/specular-table'),
+  'build-up': () => import('../widgets/build-up'),
 };

@@ -8,12 +8,14 @@
 //! references) between requests, so dragging a light does not rebuild the teapot.
 
 mod accel;
+mod illumination;
 mod radiosity;
 mod scenes;
 mod session;
 mod traces;
 
 pub use accel::{AccelCompare, Pick, Raycast, RaycastStats, RaycastWork};
+pub use illumination::*;
 pub use radiosity::{
     ConvergencePoint, FormFactorAnswer, FormFactorKind, FormFactorRequest, FormFactorShare,
     HemicubeRequest, HemicubeStatsView, Interpolation, LinkLine, LinksAnswer, LinksRequest,
@@ -228,6 +230,8 @@ pub fn catalog() -> &'static Catalog {
         traces.extend(accel::traces());
         scenes.extend(radiosity::scenes());
         traces.extend(radiosity::traces());
+        scenes.extend(illumination::scenes());
+        traces.extend(illumination::traces());
         Catalog {
             scenes,
             traces,

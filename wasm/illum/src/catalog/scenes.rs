@@ -70,7 +70,7 @@ fn lambert(_: &mut Session, p: LambertSphere, screen: &Screen) -> Result<Rendere
 
 /// The tessellation of `object`, built once per session and kept while only lights, camera or
 /// material change.
-fn mesh_of(session: &mut Session, object: &Object) -> Result<Rc<Mesh>, Error> {
+pub(super) fn mesh_of(session: &mut Session, object: &Object) -> Result<Rc<Mesh>, Error> {
     session.cached(&format!("mesh:{}", object.mesh_key()), || {
         object.tessellate()
     })
