@@ -7,10 +7,30 @@
 //! Requests run in a [`Session`], which keeps what is expensive to build (meshes, experiment
 //! references) between requests, so dragging a light does not rebuild the teapot.
 
+mod mapping;
+mod mapping_chain;
+mod mapping_figures;
+mod mapping_presets;
+mod mapping_probes;
 mod scenes;
 mod session;
 mod traces;
 
+pub use mapping::{
+    BumpBackSide, BumpCoin, BumpGrazing, BumpGrid, BumpShadows, BumpSilhouette, BumpSphere,
+    BumpStrawberry, Envmap, MappingScene, MappingStats, MultiAnnotations, MultiBump,
+    MultiBumpEnvTexture, MultiDirt, MultiLightMap, SolidScene, TextureSamples, TexturedWork,
+};
+pub use mapping_chain::{ChainStats, Look, ScanStats, TextureChain, TextureCylinder, TextureScan};
+pub use mapping_figures::{
+    BumpMapStats, BumpMaps, DisplacementCompare, DisplacementStats, EnvmapImage,
+    FilterCompareStats, FilterMethodStats, ProceduralSlice, SideStats, SurfaceDetail, SurfaceStats,
+    TextureFilter,
+};
+pub use mapping_probes::{
+    BumpAnswer, BumpProbe, ChainAnswer, ChainProbe, CylinderAnswer, CylinderProbe, EnvmapAnswer,
+    EnvmapProbe, FootprintAnswer, FootprintProbe, ImageCheck, ImageInfo, Space,
+};
 pub use scenes::{
     CompareStats, MethodStats, PolygonStats, SceneFile, SceneFileStats, ShadingCompare,
 };
@@ -212,10 +232,13 @@ fn merge(value: &mut Value, fixed: &Value) {
 pub fn catalog() -> &'static Catalog {
     static CATALOG: OnceLock<Catalog> = OnceLock::new();
     CATALOG.get_or_init(|| {
-        let scenes = scenes::all();
+        let mut scenes = scenes::all();
+        scenes.extend(mapping::scenes());
+        let mut traces = traces::all();
+        traces.extend(mapping::traces());
         Catalog {
             scenes,
-            traces: traces::all(),
+            traces,
             experiments: crate::measure::experiments::all()
                 .into_iter()
                 .map(|e| ExperimentInfo {

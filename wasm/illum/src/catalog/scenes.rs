@@ -70,7 +70,7 @@ fn lambert(_: &mut Session, p: LambertSphere, screen: &Screen) -> Result<Rendere
 
 /// The tessellation of `object`, built once per session and kept while only lights, camera or
 /// material change.
-fn mesh_of(session: &mut Session, object: &Object) -> Result<Rc<Mesh>, Error> {
+pub(super) fn mesh_of(session: &mut Session, object: &Object) -> Result<Rc<Mesh>, Error> {
     session.cached(&format!("mesh:{}", object.mesh_key()), || {
         object.tessellate()
     })
@@ -88,7 +88,10 @@ pub struct PolygonStats {
 }
 
 /// A renderer for `screen` kept in the session, so that frame after frame reuses its buffers.
-fn renderer_for(session: &mut Session, screen: &Screen) -> Result<Rc<RefCell<Renderer>>, Error> {
+pub(super) fn renderer_for(
+    session: &mut Session,
+    screen: &Screen,
+) -> Result<Rc<RefCell<Renderer>>, Error> {
     let rows = screen.rows()?;
     let key = format!(
         "renderer:{}x{}:{}-{}",
@@ -278,6 +281,12 @@ pub struct SceneFileStats {
 }
 
 fn scene_file(session: &mut Session, p: SceneFile, screen: &Screen) -> Result<Rendered, Error> {
+    let options = Options {
+        cull_back_faces: p.cull_back_faces,
+    };
+    if super::mapping::has_detail(&p.scene) {
+        return super::mapping::scene_file(session, &p.scene, p.shading, &options, screen);
+    }
     let rows = screen.rows()?;
     let meshes = p
         .scene
@@ -286,9 +295,6 @@ fn scene_file(session: &mut Session, p: SceneFile, screen: &Screen) -> Result<Re
         .map(|o| mesh_of(session, o))
         .collect::<Result<Vec<_>, _>>()?;
     let refs: Vec<&Mesh> = meshes.iter().map(|m| m.as_ref()).collect();
-    let options = Options {
-        cull_back_faces: p.cull_back_faces,
-    };
     let frame = render_meshes(
         &p.scene,
         &refs,

@@ -13,7 +13,7 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 /// How many built things a session keeps (least recently used ones go first).
-pub const CAPACITY: usize = 12;
+pub const CAPACITY: usize = 24;
 
 /// What a request found in the session's store and what it had to build.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, ts_rs::TS)]
@@ -77,6 +77,16 @@ impl Session {
         }
         self.store.push((key.to_string(), t.clone()));
         Ok(t)
+    }
+
+    /// The thing stored under `key`, if there is one (counted as reused); nothing is built.
+    pub fn find<T: 'static>(&mut self, key: &str) -> Option<Rc<T>> {
+        let pos = self.store.iter().position(|(k, _)| k == key)?;
+        let t = self.store[pos].1.clone().downcast::<T>().ok()?;
+        let entry = self.store.remove(pos);
+        self.store.push(entry);
+        self.used.reused += 1;
+        Some(t)
     }
 
     /// Forgets everything built.

@@ -39,18 +39,26 @@ fn bands_assemble_into_the_frame_with_additive_work() {
             let this = band.stats["work"].clone();
             work = Some(match work {
                 None => this,
-                Some(Value::Object(mut acc)) => {
-                    for (k, v) in this.as_object().unwrap() {
-                        let sum = acc[k].as_u64().unwrap() + v.as_u64().unwrap();
-                        acc.insert(k.clone(), json!(sum));
-                    }
-                    Value::Object(acc)
-                }
-                Some(other) => other,
+                Some(acc) => add_counts(&acc, &this),
             });
         }
         assert!(pixels == full.images[0].pixels, "{}: bands differ", e.name);
         assert_eq!(work.unwrap(), full.stats["work"], "{}", e.name);
+    }
+}
+
+/// Work counts added up: numbers, and lists or objects of them, element by element.
+fn add_counts(a: &Value, b: &Value) -> Value {
+    match (a, b) {
+        (Value::Object(x), Value::Object(y)) => Value::Object(
+            x.iter()
+                .map(|(k, v)| (k.clone(), add_counts(v, &y[k])))
+                .collect(),
+        ),
+        (Value::Array(x), Value::Array(y)) => {
+            Value::Array(x.iter().zip(y).map(|(p, q)| add_counts(p, q)).collect())
+        }
+        _ => json!(a.as_u64().unwrap() + b.as_u64().unwrap()),
     }
 }
 

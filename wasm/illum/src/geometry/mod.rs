@@ -9,6 +9,7 @@
 //! Coordinates are right-handed with z up (the teapot data's convention).
 
 pub mod bezier;
+pub mod cut;
 pub mod cylinder;
 pub mod mesh;
 pub mod solids;
@@ -17,9 +18,10 @@ pub mod surface;
 pub mod teapot;
 
 pub use bezier::BicubicPatch;
+pub use cut::{cut_cube, cut_sphere};
 pub use cylinder::cylinder;
 pub use mesh::{face_normal, vertex_normals, Mesh};
 pub use solids::{aabb_box, cone, plane_patch};
 pub use sphere::uv_sphere;
-pub use surface::Surface;
+pub use surface::{uv_tangents, Surface};
 pub use teapot::{teapot, teapot_patches};

@@ -16,8 +16,12 @@ pub mod phong;
 pub mod profile;
 pub mod renderer;
 pub mod scanline;
+pub mod surface_detail;
+pub mod texturing;
 
 pub use camera::{Camera, Projection};
 pub use renderer::{
     draw_scene, probe_surface, render, render_meshes, Frame, Options, Renderer, Shading, Stats,
 };
+pub use surface_detail::{Detail, DetailWork};
+pub use texturing::Interpolation;

@@ -114,15 +114,15 @@ pub struct Renderer {
     width: u32,
     height: u32,
     rows: Rows,
-    intensity: Vec<Vec3>,
-    depth: Vec<f32>,
+    pub(super) intensity: Vec<Vec3>,
+    pub(super) depth: Vec<f32>,
     /// A column of the band whose frontmost surface point and normal an exact-normal draw
     /// records (see [`probe_surface`]).
     probe: Option<u32>,
     probed: Option<(Vec3, Vec3)>,
 }
 
-fn check_mesh(mesh: &Mesh) -> Result<(), Error> {
+pub(super) fn check_mesh(mesh: &Mesh) -> Result<(), Error> {
     let n = mesh.positions.len();
     if mesh.normals.len() != n || mesh.uvs.len() != n {
         return Err(Error::Invalid(format!(
@@ -154,18 +154,18 @@ fn check_mesh(mesh: &Mesh) -> Result<(), Error> {
 }
 
 /// Everything a per-triangle rasterization needs besides the buffers.
-struct Target<'a> {
-    proj: &'a Projection,
-    rows: Rows,
-    intensity: &'a mut [Vec3],
-    depth: &'a mut [f32],
-    stats: &'a mut Stats,
+pub(super) struct Target<'a> {
+    pub(super) proj: &'a Projection,
+    pub(super) rows: Rows,
+    pub(super) intensity: &'a mut [Vec3],
+    pub(super) depth: &'a mut [f32],
+    pub(super) stats: &'a mut Stats,
 }
 
 impl Target<'_> {
     /// Clips, projects and fills one triangle whose attribute slot 0 is reserved for the depth;
     /// `shade` turns the column and the interpolated attributes of a pixel into its intensity.
-    fn fill<const N: usize>(
+    pub(super) fn fill<const N: usize>(
         &mut self,
         tri: [ClipVertex<N>; 3],
         screen: [Option<(DVec2, f32)>; 3],
@@ -216,7 +216,7 @@ impl Target<'_> {
         }
     }
 
-    fn fill_screen<const N: usize>(
+    pub(super) fn fill_screen<const N: usize>(
         &mut self,
         tri: [(DVec2, [f32; N]); 3],
         shade: &mut impl FnMut(u32, &[f32; N]) -> Vec3,
@@ -589,6 +589,19 @@ pub fn draw_scene(
             scene.objects.len()
         )));
     }
+    let (lighting, skipped) = scene_lighting(scene);
+    renderer.clear();
+    let mut stats = Stats::default();
+    for (k, mesh) in meshes.iter().enumerate() {
+        let material = scene.material_of(k).coefficients::<Vec3>();
+        stats += renderer.draw(mesh, &material, &scene.camera, &lighting, shading, options)?;
+    }
+    Ok((stats, skipped))
+}
+
+/// The lighting of `scene` as the polygon renderer uses it (the scene's plan in f32), and what
+/// the plan skipped — shadows among it, which the polygon renderer never casts.
+pub fn scene_lighting(scene: &Scene) -> (Lighting<Vec3>, Vec<Skipped>) {
     let mut plan = plan(scene);
     let lighting = plan.lighting::<Vec3>(scene);
     // The polygon renderer casts no shadow feelers at all: say so where the scene has shadows.
@@ -599,13 +612,7 @@ pub fn draw_scene(
             "the polygon renderer casts no shadow feelers (the ray tracer does)",
         ));
     }
-    renderer.clear();
-    let mut stats = Stats::default();
-    for (k, mesh) in meshes.iter().enumerate() {
-        let material = scene.material_of(k).coefficients::<Vec3>();
-        stats += renderer.draw(mesh, &material, &scene.camera, &lighting, shading, options)?;
-    }
-    Ok((stats, plan.skipped))
+    (lighting, plan.skipped)
 }
 
 /// [`draw_scene`] into a fresh renderer for the band `rows` of a `width × height` screen, as a

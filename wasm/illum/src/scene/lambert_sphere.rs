@@ -101,7 +101,8 @@ impl LambertSphere {
                 kd: Rgb::grey(self.kd),
                 ks: Rgb::grey(0.0),
                 ..Material::default()
-            },
+            }
+            .into(),
         );
         s
     }

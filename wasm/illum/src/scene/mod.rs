@@ -13,7 +13,9 @@
 //! `objects` has a default; an unknown field, a wrong type or an out-of-range value is an error
 //! naming the field's path (see [`crate::spec`]).
 
+pub mod detail;
 pub mod lambert_sphere;
+pub mod mapping;
 pub mod object;
 pub mod plan;
 pub mod polygon;
@@ -61,7 +63,9 @@ pub struct Scene {
     /// The specular term of the model: `blinn` (N·H)^n_s or `phong` (V·R)^n_s.
     pub specular: Specular,
     pub lights: Vec<Light>,
-    pub materials: BTreeMap<String, Material>,
+    /// The materials by name: the model's coefficients and their surface detail (textures,
+    /// bump, environment; see [`detail`]).
+    pub materials: BTreeMap<String, detail::SceneMaterial>,
     pub objects: Vec<Object>,
     /// Depth fog (an atmospheric effect of "Other Aspects"), none by default.
     pub fog: Option<Fog>,
@@ -115,7 +119,7 @@ impl Params for Scene {
             field(
                 "materials",
                 Kind::Map {
-                    value: Box::new(Material::spec()),
+                    value: Box::new(detail::SceneMaterial::spec()),
                     max_len: MAX_MATERIALS,
                 },
             ),
@@ -133,6 +137,9 @@ impl Params for Scene {
 
     fn check(&self) -> Result<(), Error> {
         self.camera.check()?;
+        for (name, m) in &self.materials {
+            m.check(&format!("materials.{name}"))?;
+        }
         for (k, l) in self.lights.iter().enumerate() {
             l.check(&format!("lights[{k}]"))?;
         }
@@ -168,7 +175,20 @@ impl Scene {
     /// The material called `name`: one of `materials`, or the default material for `default`
     /// (unless the scene defines its own `default`).
     pub fn material(&self, name: &str) -> Material {
-        self.materials.get(name).copied().unwrap_or_default()
+        self.materials
+            .get(name)
+            .map(|m| m.model)
+            .unwrap_or_default()
+    }
+
+    /// The material of object `k` with its surface detail (the default material, without
+    /// detail, for `default` or an index out of range).
+    pub fn scene_material_of(&self, k: usize) -> detail::SceneMaterial {
+        self.objects
+            .get(k)
+            .and_then(|o| self.materials.get(o.material()))
+            .cloned()
+            .unwrap_or_default()
     }
 
     /// The material of object `k` (the default one for an index out of range).
@@ -198,6 +218,7 @@ mod tests {
         .unwrap();
         assert_eq!(s.objects.len(), 2);
         assert_eq!(s.material_of(0).kt, Rgb::grey(0.8));
+        assert!(!s.scene_material_of(0).has_detail());
         assert_eq!(s.material_of(0).ks, Material::default().ks);
         assert_eq!(s.material_of(1), Material::default());
         assert_eq!(s.camera, Camera::default());

@@ -175,7 +175,8 @@ mod tests {
                 kd: Rgb::grey(kd),
                 ks: Rgb::grey(ks),
                 ..Material::default()
-            },
+            }
+            .into(),
         );
         s
     }

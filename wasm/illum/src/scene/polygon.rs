@@ -115,7 +115,8 @@ impl Illumination {
                 ks: m.ks,
                 ns: m.ns,
                 ..Material::default()
-            },
+            }
+            .into(),
         );
         s
     }

@@ -32,7 +32,7 @@ pub struct BumpMap {
 }
 
 /// The finite differences of one lookup, with their terms (for the calculation widget).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, ts_rs::TS)]
 pub struct Differences {
     /// `b` at `u ± Δu` (or `u` itself where a one-sided difference is taken at a clamped edge).
     pub b_u_plus: f32,
@@ -140,7 +140,7 @@ pub fn bump_normal(p_u: Vec3, p_v: Vec3, n: Vec3, b_u: f32, b_v: f32) -> Vec3 {
 }
 
 /// One step of the bump calculation at a point, with the slide's quantities.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum BumpStep {
     /// The surface frame: `P_u`, `P_v`, `N = P_u × P_v`, `n = N/|N|`.
@@ -165,7 +165,7 @@ pub enum BumpStep {
 }
 
 /// The steps of one traced bump calculation.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
 pub struct BumpTrace {
     pub steps: Vec<BumpStep>,
 }

@@ -38,7 +38,7 @@ pub struct QuarterCylinder {
 }
 
 /// A point of the surface with its parameters and texture coordinates.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, ts_rs::TS)]
 pub struct CylinderMapping {
     pub u: f64,
     pub v: f64,

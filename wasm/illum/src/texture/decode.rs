@@ -144,6 +144,51 @@ pub fn decode_with_limits(bytes: &[u8], limits: &DecodeLimits) -> Result<Decoded
     Ok(Decoded { format, rgb, alpha })
 }
 
+/// The bytes of a file sent as base64 text (how a widget's upload travels inside the JSON
+/// parameters): the standard alphabet, padding optional, whitespace ignored, and a leading
+/// `data:…;base64,` of a data URL skipped. Anything else is a one-line error.
+pub fn decode_base64(text: &str) -> Result<Vec<u8>, Error> {
+    let body = match text.find(";base64,") {
+        Some(k) if text.starts_with("data:") => &text[k + 8..],
+        _ => text,
+    };
+    let mut out = Vec::with_capacity(body.len() / 4 * 3);
+    let (mut acc, mut bits) = (0u32, 0u32);
+    let mut padding = false;
+    for (k, c) in body.bytes().enumerate() {
+        let v = match c {
+            b'A'..=b'Z' => c - b'A',
+            b'a'..=b'z' => c - b'a' + 26,
+            b'0'..=b'9' => c - b'0' + 52,
+            b'+' => 62,
+            b'/' => 63,
+            b'=' => {
+                padding = true;
+                continue;
+            }
+            b' ' | b'\n' | b'\r' | b'\t' => continue,
+            _ => {
+                return Err(fail(&format!(
+                    "the upload is not base64 text (byte {k} is {c:#04x})"
+                )))
+            }
+        };
+        if padding {
+            return Err(fail(
+                "the upload is not base64 text (data after its padding)",
+            ));
+        }
+        acc = (acc << 6) | v as u32;
+        bits += 6;
+        if bits >= 8 {
+            bits -= 8;
+            out.push((acc >> bits) as u8);
+            acc &= (1 << bits) - 1;
+        }
+    }
+    Ok(out)
+}
+
 fn fail(message: &str) -> Error {
     // Decoder messages may span lines; the CLI and the widgets show one.
     let one_line: String = message.split_whitespace().collect::<Vec<_>>().join(" ");

@@ -222,7 +222,8 @@ pub const OUTLINE_SAMPLES: usize = 720;
 /// Sphere slices measured (stacks = slices / 2, so a ring lies on the equator).
 pub const TESSELLATION_LADDER: [u32; 9] = [8, 12, 16, 24, 32, 48, 64, 96, 128];
 
-fn experiment_height(uv: Vec2) -> f32 {
+/// The experiment's displacement `b(u, v)` (see [`EXPERIMENT_AMPLITUDE`]).
+pub fn experiment_height(uv: Vec2) -> f32 {
     let (u, v) = (uv.x as f64, uv.y as f64);
     (EXPERIMENT_AMPLITUDE * (TAU * EXPERIMENT_LOBES * u).cos() * (PI * v).sin().powi(2)) as f32
 }

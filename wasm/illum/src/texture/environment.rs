@@ -332,7 +332,7 @@ impl DirectionMap {
 /// A sky: zenith to horizon gradient, a darker ground below the horizon, and a sun as a
 /// Gaussian lobe in angle. Every term is analytic in the direction, so the experiments'
 /// reference integrals over it converge fast.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct Sky {
     pub zenith: [f32; 3],
@@ -359,7 +359,7 @@ impl Default for Sky {
 }
 
 /// A box room seen from its centre: coloured walls, a floor checkerboard, a bright window.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct Room {
     pub walls: [[f32; 3]; 4],

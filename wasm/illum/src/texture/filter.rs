@@ -24,7 +24,7 @@ use std::rc::Rc;
 pub const MAX_LEVELS: usize = 16;
 
 /// A filter of the anti-aliasing slide.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, ts_rs::TS)]
 #[serde(rename_all = "snake_case")]
 pub enum Method {
     /// The texel containing the footprint's centre.
@@ -75,7 +75,7 @@ impl Method {
 }
 
 /// The work of a run of lookups, by kind.
-#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, ts_rs::TS)]
 pub struct FilterStats {
     /// Lookups made.
     pub samples: u64,
@@ -95,7 +95,7 @@ pub struct FilterStats {
 }
 
 /// One step of a traced lookup: the numbers the anti-aliasing widget shows.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum FilterStep {
     /// The footprint looked up (texel units of level 0) and its size `ρ`.
@@ -160,7 +160,7 @@ pub enum FilterStep {
 }
 
 /// A traced lookup.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
 pub struct FilterTrace {
     pub method: Method,
     pub steps: Vec<FilterStep>,

@@ -10,7 +10,7 @@ pub const MAX_COEFFICIENT: f64 = 1e12;
 
 /// `M_T` by its six coefficients, named as on the slide.
 /// Missing coefficients in JSON take the identity's values.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct TextureSurface {
     pub a_u: f64,

@@ -35,7 +35,7 @@ pub struct MipMap<T: Texel> {
 }
 
 /// Which levels a footprint reads and how they blend.
-#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, ts_rs::TS)]
 pub struct LevelChoice {
     /// The finer level `k`.
     pub level: usize,

@@ -55,7 +55,9 @@ pub mod work;
 
 pub use bump::{bump_normal, BumpMap};
 pub use cylinder::QuarterCylinder;
-pub use decode::{decode, decode_luminance, decode_with_limits, DecodeLimits, Decoded};
+pub use decode::{
+    decode, decode_base64, decode_luminance, decode_with_limits, DecodeLimits, Decoded,
+};
 pub use environment::{reflect, CubeMap, DirectionMap, Environment};
 pub use filter::{FilterStats, Method, Prepared};
 pub use footprint::Footprint;

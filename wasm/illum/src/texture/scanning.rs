@@ -28,7 +28,7 @@ use serde::{Deserialize, Serialize};
 pub const MAX_SCAN_SIDE: u32 = 2048;
 
 /// A pinhole camera (`M_VP`) in f64.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct View {
     pub eye: [f64; 3],
@@ -149,7 +149,7 @@ impl View {
 }
 
 /// The surface the texture is mapped onto, with its parameters `(u, v)`.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 #[serde(tag = "type", rename_all = "snake_case", deny_unknown_fields)]
 pub enum MappedSurface {
     /// The parallelogram `P(u, v) = origin + u·edge_u + v·edge_v`, `(u, v) ∈ [0, 1]²`.
@@ -262,7 +262,7 @@ impl MappedSurface {
 }
 
 /// One step of the mapping chain at one point, with the numbers the widget shows.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
 #[serde(tag = "kind", rename_all = "snake_case")]
 pub enum MappingStep {
     /// A pixel position (a pixel's centre is `(i + ½, j + ½)`) and, going forward, its depth.
@@ -283,7 +283,7 @@ pub enum MappingStep {
 }
 
 /// The steps of one traced mapping.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
 pub struct MappingTrace {
     pub steps: Vec<MappingStep>,
 }
@@ -429,7 +429,7 @@ pub fn trace_texel(
 }
 
 /// The work of a forward scan.
-#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, ts_rs::TS)]
 pub struct ForwardStats {
     pub texels: u64,
     /// Texels written to a pixel (the nearest of those landing there wins).
@@ -536,7 +536,7 @@ pub fn forward_scan(
 }
 
 /// The work of an inverse scan.
-#[derive(Debug, Clone, Default, PartialEq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Serialize, ts_rs::TS)]
 pub struct InverseStats {
     pub pixels: u64,
     /// Rays cast: one per pixel centre, plus the neighbours' rays for the footprints.

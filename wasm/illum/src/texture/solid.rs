@@ -16,7 +16,7 @@ use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the wood texture.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct Wood {
     /// Rings per unit of radius, in (0, 1000].
@@ -48,7 +48,7 @@ impl Default for Wood {
 }
 
 /// Parameters of the marble texture.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct Marble {
     /// Veins per unit along x (times 2π), (0, 1000].
@@ -77,7 +77,7 @@ impl Default for Marble {
 }
 
 /// Parameters of the foam texture.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct Foam {
     /// Bubbles per unit, (0, 1000].
@@ -100,7 +100,7 @@ impl Default for Foam {
 }
 
 /// A solid texture of the slide's examples.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 #[serde(tag = "type", rename_all = "snake_case")]
 pub enum Solid {
     Wood(Wood),

@@ -216,7 +216,7 @@ pub fn check_texture_size(width: u32, height: u32) -> Result<(), Error> {
 
 /// What a texture shows outside `[0, 1]²`: the pattern repeated (`repeat`) or its edge texels
 /// continued (`clamp`, "clamp to edge").
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Default, Serialize, Deserialize, ts_rs::TS)]
 #[serde(rename_all = "snake_case")]
 pub enum Wrap {
     #[default]

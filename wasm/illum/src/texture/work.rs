@@ -4,7 +4,7 @@
 use serde::Serialize;
 
 /// One kind of skipped work, how often it was skipped, and the reason.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, ts_rs::TS)]
 pub struct Skipped {
     pub work: &'static str,
     pub reason: &'static str,
@@ -12,7 +12,7 @@ pub struct Skipped {
 }
 
 /// The skipped work of one run, one entry per kind, in the order first seen.
-#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, ts_rs::TS)]
 #[serde(transparent)]
 pub struct Skips(pub Vec<Skipped>);
 

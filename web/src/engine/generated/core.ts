@@ -246,7 +246,12 @@ ambient: Rgb,
 /**
  * The specular term of the model: `blinn` (N·H)^n_s or `phong` (V·R)^n_s.
  */
-specular: Specular, lights: Array<Light>, materials: { [key in string]: Material }, objects: Array<Object>, 
+specular: Specular, lights: Array<Light>, 
+/**
+ * The materials by name: the model's coefficients and their surface detail (textures,
+ * bump, environment; see [`detail`]).
+ */
+materials: { [key in string]: SceneMaterial }, objects: Array<Object>, 
 /**
  * Depth fog (an atmospheric effect of "Other Aspects"), none by default.
  */
