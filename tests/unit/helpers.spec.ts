@@ -26,6 +26,8 @@ test('band stats: work and cache counts add up, everything else is the first ban
   expect(mergeStats([a, b])).toEqual({ ...a, work: { fragments: 7, depth_rejected: 1 }, cache: { built: 1, reused: 1 } });
   expect(mergeStats([a])).toEqual(a);
   expect(mergeStats([{ n: 1 }, { n: 2 }])).toEqual({ n: 1 });
+  // Reads per mip level add up level by level (not as text).
+  expect(mergeStats([{ work: { levels: [1, 0, 2] } }, { work: { levels: [3, 1, 0] } }])).toEqual({ work: { levels: [4, 1, 2] } });
 });
 
 test('plot series with their own x values share one axis', () => {

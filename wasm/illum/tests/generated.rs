@@ -13,6 +13,35 @@ fn decl<T: TS>(cfg: &Config) -> String {
     format!("export {}", T::decl(cfg))
 }
 
+/// Declarations of `T` and of every type it depends on that is not declared yet (by name).
+struct Closure<'a> {
+    cfg: &'a Config,
+    seen: std::collections::HashSet<String>,
+    out: Vec<String>,
+}
+
+impl ts_rs::TypeVisitor for Closure<'_> {
+    fn visit<T: TS + 'static + ?Sized>(&mut self) {
+        if T::output_path().is_none() {
+            // Not a declared type (a number, an array, an option): its parts may be.
+            T::visit_generics(self);
+            T::visit_dependencies(self);
+            return;
+        }
+        if !self.seen.insert(T::ident(self.cfg)) {
+            return;
+        }
+        self.out.push(format!("export {}", T::decl(self.cfg)));
+        T::visit_dependencies(self);
+    }
+}
+
+macro_rules! closure {
+    ($closure:expr; $($t:ty),* $(,)?) => {
+        $(ts_rs::TypeVisitor::visit::<$t>($closure);)*
+    };
+}
+
 macro_rules! decls {
     ($cfg:expr; $($t:ty),* $(,)?) => {
         vec![$(decl::<$t>($cfg)),*]
@@ -46,6 +75,26 @@ fn typescript() -> String {
         catalog::LambertLight, catalog::HighlightLight, catalog::LightAnswer,
         catalog::TessellationRequest, catalog::MeshData,
     ];
+    // The mapping entries (slides 97–132), each with the types it is made of.
+    let named = |d: &String| d.split_whitespace().nth(2).map(str::to_string);
+    let mut closure = Closure {
+        cfg,
+        seen: parts.iter().filter_map(named).collect(),
+        out: Vec::new(),
+    };
+    closure!(&mut closure;
+        catalog::MappingScene, catalog::MappingStats, catalog::Envmap, catalog::TextureSamples,
+        catalog::SolidScene, catalog::EnvmapImage, catalog::TextureFilter,
+        catalog::FilterCompareStats, catalog::SurfaceDetail, catalog::SurfaceStats,
+        catalog::ProceduralSlice, catalog::TextureChain, catalog::ChainStats, catalog::TextureScan,
+        catalog::ScanStats, catalog::TextureCylinder, catalog::EnvmapProbe, catalog::EnvmapAnswer,
+        catalog::ChainProbe, catalog::ChainAnswer, catalog::CylinderProbe,
+        catalog::CylinderAnswer, catalog::FootprintProbe, catalog::FootprintAnswer,
+        catalog::BumpMaps, catalog::BumpMapStats, catalog::DisplacementCompare,
+        catalog::DisplacementStats, catalog::BumpProbe, catalog::BumpAnswer,
+        catalog::ImageCheck, catalog::ImageInfo,
+    );
+    let parts: Vec<String> = parts.into_iter().chain(closure.out).collect();
     let mut out = String::from(
         "// Generated from the Rust types of the core by `cargo test -p illum --test generated`\n\
          // (ILLUM_WRITE_GENERATED=1 to rewrite). Do not edit: change the Rust type instead.\n\n",

@@ -9,9 +9,14 @@ export function mergeStats(parts: Record<string, unknown>[]): Record<string, unk
   const out: Record<string, unknown> = { ...parts[0] };
   for (const key of ['work', 'cache']) {
     if (typeof parts[0]?.[key] !== 'object' || parts[0][key] === null) continue;
-    const sum: Record<string, number> = {};
+    // Counts add up; a list of counts (reads per mip level) adds up element by element.
+    const sum: Record<string, number | number[]> = {};
     for (const p of parts) {
-      for (const [k, v] of Object.entries(p[key] as Record<string, number>)) sum[k] = (sum[k] ?? 0) + v;
+      for (const [k, v] of Object.entries(p[key] as Record<string, number | number[]>)) {
+        const prev = sum[k];
+        if (Array.isArray(v)) sum[k] = v.map((x, i) => x + (Array.isArray(prev) ? prev[i] ?? 0 : 0));
+        else sum[k] = (typeof prev === 'number' ? prev : 0) + v;
+      }
     }
     out[key] = sum;
   }

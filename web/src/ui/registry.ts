@@ -21,6 +21,9 @@ export interface WidgetInstance {
 
 export type MountFn = (root: HTMLElement, ctx: WidgetContext) => WidgetInstance;
 
+/** A mapping widget: the generic one of ../widgets/mapping, configured for its slide. */
+const mapping = (id: string) => () => import('../widgets/mapping-widgets').then((m) => ({ mount: m.mountFor(id) }));
+
 /** Widgets by id, each imported lazily when its slide is shown. */
 export const registry: Record<string, () => Promise<{ mount: MountFn }>> = {
   'lambert-sphere': () => import('../widgets/lambert-sphere'),
@@ -29,4 +32,21 @@ export const registry: Record<string, () => Promise<{ mount: MountFn }>> = {
   'phong-normals': () => import('../widgets/phong-normals'),
   'gouraud-stepper': () => import('../widgets/gouraud-stepper'),
   'mach-bands': () => import('../widgets/mach-bands'),
+  'surface-methods': mapping('surface-methods'),
+  'envmap-principle': mapping('envmap-principle'),
+  'envmap-calculation': mapping('envmap-calculation'),
+  'envmap-example': mapping('envmap-example'),
+  'envmap-filtering': mapping('envmap-filtering'),
+  'envmap-example-room': mapping('envmap-example-room'),
+  'surface-detail': mapping('surface-detail'),
+  'texture-principle': mapping('texture-principle'),
+  'texture-samples': mapping('texture-samples'),
+  'texture-scan': mapping('texture-scan'),
+  'texture-dt': mapping('texture-dt'),
+  'texture-inverse': mapping('texture-inverse'),
+  'texture-cylinder': mapping('texture-cylinder'),
+  'texture-filter': mapping('texture-filter'),
+  'solid-texture': mapping('solid-texture'),
+  'solid-examples': mapping('solid-examples'),
+  'procedural': mapping('procedural'),
 };

@@ -4,7 +4,9 @@
 use serde::Serialize;
 
 /// One kind of skipped work, how often it was skipped, and the reason.
+/// (In TypeScript `SkippedWork`: the scene's `Skipped` names a pass, this a counted kind.)
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, ts_rs::TS)]
+#[ts(rename = "SkippedWork")]
 pub struct Skipped {
     pub work: &'static str,
     pub reason: &'static str,

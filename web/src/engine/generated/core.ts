@@ -448,3 +448,450 @@ point: [number, number, number] | null, normal: [number, number, number] | null,
 export type TessellationRequest = { scene: PolygonScene, };
 
 export type MeshData = { positions: Array<number>, normals: Array<number>, indices: Array<number>, };
+
+export type MappingScene = { object: MappingObject, 
+/**
+ * Absent: the object's own ([`MappingObject::default_tessellation`]).
+ */
+tessellation: number | null, orbit: Orbit, 
+/**
+ * Where the one directional light is.
+ */
+light: LightAngles, light_intensity: number, 
+/**
+ * The ambient intensity `I_a`.
+ */
+ambient: number, material: SceneMaterial, 
+/**
+ * Show the material's environment where no object is (the enclosing universe).
+ */
+background: boolean, interpolation: Interpolation, cull_back_faces: boolean, };
+
+export type LightAngles = { azimuth_deg: number, elevation_deg: number, };
+
+export type Interpolation = "perspective" | "affine";
+
+export type MappingObject = "teapot" | "sphere" | "cylinder" | "cube" | "plane" | "cut_cube" | "cut_sphere";
+
+export type Orbit = { azimuth_deg: number, elevation_deg: number, 
+/**
+ * Distance over the object's framing distance.
+ */
+zoom: number, fov_deg: number, };
+
+export type SceneMaterial = { texture: TextureSpec | null, solid: SolidSpec | null, bump: BumpSpec | null, environment: EnvironmentSpec | null, layers: Array<Layer>, displacement: DisplacementSpec | null, ka: Rgb, kd: Rgb, ks: Rgb, ns: number, kr: Rgb, kt: Rgb, eta: number, 
+/**
+ * A medium whose Fresnel reflectance `W(θ)` replaces `k_s` (slide "Fresnel Specular
+ * Reflection Coefficient"); `none` keeps the constant `k_s`.
+ */
+fresnel: Medium, };
+
+export type TextureSpec = { image: ImageSource, filter: Method, wrap: Wrap, m_t: TextureSurface, 
+/**
+ * The colours a procedural image's grey levels 0 and 1 become.
+ */
+colours: [Rgb, Rgb] | null, };
+
+export type ImageSource = { "type": "checker", size: number, check: number, } | { "type": "bricks", size: number, } | { "type": "text", size: number, line_height: number, seed: number, } | { "type": "grid", size: number, cells: number, line: number, } | { "type": "dimples", size: number, cells: number, radius: number, seed: number, } | { "type": "coin", size: number, } | { "type": "spots", size: number, count: number, seed: number, } | { "type": "noise", size: number, scale: number, octaves: number, seed: number, } | { "type": "slice", solid: SolidSpec, size: number, } | { "type": "upload", data: string, };
+
+export type SolidSpec = { pattern: Solid, seed: number, scale: number, tint: Rgb, };
+
+export type Solid = { "type": "wood" } & Wood | { "type": "marble" } & Marble | { "type": "foam" } & Foam;
+
+export type Foam = { 
+/**
+ * Bubbles per unit, (0, 1000].
+ */
+scale: number, 
+/**
+ * Wall thickness in cell units, (0, 1].
+ */
+wall: number, light: number, dark: number, };
+
+export type Wood = { 
+/**
+ * Rings per unit of radius, in (0, 1000].
+ */
+ring_frequency: number, 
+/**
+ * How far noise shifts the rings, in ring widths, [0, 10].
+ */
+turbulence: number, 
+/**
+ * Spatial frequency of the disturbing noise, (0, 1000].
+ */
+noise_scale: number, 
+/**
+ * Octaves of the disturbing noise, 0 ..= 8.
+ */
+octaves: number, 
+/**
+ * Exponent shaping a ring's light-to-dark profile, [0.1, 10].
+ */
+sharpness: number, light: number, dark: number, };
+
+export type Marble = { 
+/**
+ * Veins per unit along x (times 2π), (0, 1000].
+ */
+frequency: number, 
+/**
+ * Strength of the turbulence, [0, 100].
+ */
+amount: number, 
+/**
+ * Spatial frequency of the turbulence, (0, 1000].
+ */
+noise_scale: number, 
+/**
+ * Octaves of the turbulence, 1 ..= 8.
+ */
+octaves: number, light: number, dark: number, };
+
+export type Wrap = "repeat" | "clamp";
+
+export type Method = "nearest" | "bilinear" | "mipmap" | "sat" | "reference";
+
+export type TextureSurface = { a_u: number, b_u: number, c_u: number, a_v: number, b_v: number, c_v: number, };
+
+export type EnvironmentSpec = { source: EnvironmentSource, map: MapKind, 
+/**
+ * Face side of the cube map, height of a sphere or latitude-longitude map.
+ */
+size: number, blur: number, prefilter: number | null, area: boolean, };
+
+export type MapKind = "cube" | "sphere" | "latlong";
+
+export type EnvironmentSource = { "type": "sky" } & Sky | { "type": "room" } & Room | { "type": "upload", data: string, };
+
+export type Room = { walls: [[number, number, number], [number, number, number], [number, number, number], [number, number, number]], floor: [[number, number, number], [number, number, number]], ceiling: [number, number, number], window: [number, number, number], 
+/**
+ * Floor checks per unit (the room spans [−1, 1]³).
+ */
+checks: number, };
+
+export type Sky = { zenith: [number, number, number], horizon: [number, number, number], ground: [number, number, number], 
+/**
+ * Direction towards the sun (any non-zero length).
+ */
+sun_direction: [number, number, number], sun: [number, number, number], 
+/**
+ * The sun lobe's angular width (standard deviation) in degrees, [0.5, 45].
+ */
+sun_width_deg: number, };
+
+export type Layer = { "type": "dirt", image: ImageSource, amount: number, m_t: TextureSurface, } | { "type": "light_map", image: ImageSource, strength: number, m_t: TextureSurface, } | { "type": "annotation", image: ImageSource, ink: Rgb, m_t: TextureSurface, };
+
+export type DisplacementSpec = { image: ImageSource, scale: number, wrap: Wrap, m_t: TextureSurface, };
+
+export type BumpSpec = { image: ImageSource, scale: number, wrap: Wrap, m_t: TextureSurface, repairs: BumpRepairs, };
+
+export type BumpRepairs = { parallax: boolean, face_viewer: boolean, bump_shadows: boolean, back_side: boolean, };
+
+export type MappingStats = { triangles: number, work: TexturedWork, skipped: Array<Skipped>, };
+
+export type TexturedWork = { triangles: number, 
+/**
+ * Zero-area triangles (in view space), skipped.
+ */
+degenerate: number, back_facing_culled: number, 
+/**
+ * Triangles entirely behind the near plane, skipped.
+ */
+behind_near: number, 
+/**
+ * Triangles cut by the near plane.
+ */
+near_clipped: number, 
+/**
+ * Pixel centres covered (before the depth test).
+ */
+fragments: number, depth_rejected: number, 
+/**
+ * Evaluations of the illumination model per polygon (flat), vertex (Gouraud) and pixel
+ * (Phong, exact).
+ */
+polygon_shadings: number, vertex_shadings: number, pixel_shadings: number, texture_samples: number, texel_reads: number, table_reads: number, 
+/**
+ * Bilinear reads per mip level (a level never read was never needed).
+ */
+mip_level_reads: [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number], anisotropic_probes: number, 
+/**
+ * Second mip levels left out (magnification, coarsest level, exact match).
+ */
+second_levels_skipped: number, solid_evaluations: number, layer_lookups: number, bump_lookups: number, 
+/**
+ * Tangent frames `(P_u, P_v)` from the surface's closed form, and from the mesh's
+ * surface parameters (per triangle).
+ */
+tangents_analytic: number, tangents_from_uv: number, 
+/**
+ * Fragments whose bump normal was computed without a tangent frame (none could be had):
+ * the interpolated normal is used.
+ */
+tangents_missing: number, parallax_lookups: number, shadow_marches: number, environment_lookups: number, 
+/**
+ * Background pixels that show the environment along their view ray.
+ */
+background_lookups: number, };
+
+export type Envmap = MappingScene;
+
+export type TextureSamples = MappingScene;
+
+export type SolidScene = MappingScene;
+
+export type EnvmapImage = { environment: EnvironmentSpec, };
+
+export type TextureFilter = { tilt_deg: number, size: number, check: number, repeat: number, methods: Array<Method>, 
+/**
+ * A difference of `1/gain` shows at full colour.
+ */
+gain: number, };
+
+export type FilterCompareStats = { reference_ms: number, covered_pixels: number, methods: Array<FilterMethodStats>, };
+
+export type FilterMethodStats = { method: Method, 
+/**
+ * Against the exact area average, over the covered pixels.
+ */
+rmse: number, ms: number, work: DetailWork, 
+/**
+ * Mip levels (of those built) this frame never read.
+ */
+levels_never_sampled: number | null, };
+
+export type DetailWork = { texture_samples: number, texel_reads: number, table_reads: number, 
+/**
+ * Bilinear reads per mip level (a level never read was never needed).
+ */
+mip_level_reads: [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number], anisotropic_probes: number, 
+/**
+ * Second mip levels left out (magnification, coarsest level, exact match).
+ */
+second_levels_skipped: number, solid_evaluations: number, layer_lookups: number, bump_lookups: number, 
+/**
+ * Tangent frames `(P_u, P_v)` from the surface's closed form, and from the mesh's
+ * surface parameters (per triangle).
+ */
+tangents_analytic: number, tangents_from_uv: number, 
+/**
+ * Fragments whose bump normal was computed without a tangent frame (none could be had):
+ * the interpolated normal is used.
+ */
+tangents_missing: number, parallax_lookups: number, shadow_marches: number, environment_lookups: number, 
+/**
+ * Background pixels that show the environment along their view ray.
+ */
+background_lookups: number, };
+
+export type SurfaceDetail = { checks: number, tilt_deg: number, light: LightAngles, };
+
+export type SurfaceStats = { facets: SideStats, texture: SideStats, };
+
+export type SideStats = { triangles: number, vertices: number, ms: number, work: TexturedWork, };
+
+export type ProceduralSlice = { solid: SolidSpec, z: number, extent: number, };
+
+export type TextureChain = { surface: MappedSurface, m_t: TextureSurface, look: Look, image: ImageSource, filter: Method, };
+
+export type MappedSurface = { "type": "plane", origin: [number, number, number], edge_u: [number, number, number], edge_v: [number, number, number], } | { "type": "quarter_cylinder", radius: number, height: number, };
+
+export type Look = { eye: [number, number, number], look_at: [number, number, number], up: [number, number, number], fov_deg: number, };
+
+export type ChainStats = { m_t: TextureSurface, m_t_inverse: TextureSurface, determinant: number, 
+/**
+ * The surface's parameter domain `[0, u₁] × [0, v₁]`.
+ */
+domain: [number, number], inverse: InverseStats, };
+
+export type InverseStats = { pixels: number, 
+/**
+ * Rays cast: one per pixel centre, plus the neighbours' rays for the footprints.
+ */
+rays: number, covered: number, filter: FilterStats, };
+
+export type FilterStats = { 
+/**
+ * Lookups made.
+ */
+samples: number, 
+/**
+ * Texels read (of the texture, or of a pyramid level).
+ */
+texel_reads: number, 
+/**
+ * Summed-area table entries read.
+ */
+table_reads: number, 
+/**
+ * Bilinear reads per mip level.
+ */
+level_reads: [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number], 
+/**
+ * Probes of anisotropic mip lookups.
+ */
+anisotropic_probes: number, 
+/**
+ * Boxes the summed-area table widened to its minimum extent.
+ */
+widened_boxes: number, 
+/**
+ * Work left out, with the reason.
+ */
+skipped: Skips, };
+
+export type Skips = Array<SkippedWork>;
+
+export type SkippedWork = { work: string, reason: string, count: number, };
+
+export type TextureScan = { texels: number, check: number, surface: MappedSurface, m_t: TextureSurface, look: Look, 
+/**
+ * The filter inverse scanning averages the footprint with.
+ */
+filter: Method, };
+
+export type ScanStats = { forward: ForwardStats, forward_ms: number, inverse: InverseStats, inverse_ms: number, };
+
+export type ForwardStats = { texels: number, 
+/**
+ * Texels written to a pixel (the nearest of those landing there wins).
+ */
+splatted: number, 
+/**
+ * Texels `M_T` carries off the surface's parameter domain.
+ */
+off_surface: number, behind_eye: number, off_screen: number, 
+/**
+ * Texels landing behind an already written, nearer texel.
+ */
+depth_rejected: number, 
+/**
+ * Texels that landed on a pixel already written (wasted under minification).
+ */
+overdraw: number, pixels_hit: number, 
+/**
+ * Pixels the surface covers (by their centre's ray, as inverse scanning sees them).
+ */
+pixels_covered: number, 
+/**
+ * Covered pixels no texel landed in.
+ */
+holes: number, };
+
+export type TextureCylinder = { radius: number, height: number, look: Look, image: ImageSource, filter: Method, };
+
+export type EnvmapProbe = { scene: Envmap, width: number, height: number, x: number, y: number, map_width: number, map_height: number, };
+
+export type EnvmapAnswer = { hit: boolean, point: [number, number, number] | null, 
+/**
+ * The (bump-mapped) unit normal, the unit direction towards the eye, and `R`.
+ */
+normal: [number, number, number] | null, view: [number, number, number] | null, reflect: [number, number, number] | null, n_dot_v: number | null, 
+/**
+ * Where `R` falls in the map's picture, and the pixel's area reflected onto it (the
+ * corners of `R ± ΔR_x/2 ± ΔR_y/2`).
+ */
+map: [number, number] | null, area: [[number, number], [number, number], [number, number], [number, number]] | null, 
+/**
+ * Where the view ray itself falls on the map when the pixel shows the background.
+ */
+background: [number, number] | null, };
+
+export type ChainProbe = { chain: TextureChain, width: number, height: number, space: Space, point: [number, number], };
+
+export type Space = "texture" | "surface" | "screen";
+
+export type ChainAnswer = { texture: [number, number] | null, surface: [number, number] | null, screen: [number, number] | null, point: [number, number, number] | null, 
+/**
+ * Fractions of the texture, surface and screen pictures.
+ */
+marks: [[number, number] | null, [number, number] | null, [number, number] | null], 
+/**
+ * The screen pixel's corners carried back to texture space (its footprint).
+ */
+footprint: [[number, number], [number, number], [number, number], [number, number]] | null, steps: Array<MappingStep>, };
+
+export type MappingStep = { "kind": "pixel", x: number, y: number, depth: number | null, } | { "kind": "ray", origin: [number, number, number], direction: [number, number, number], } | { "kind": "surface_point", point: [number, number, number], lambda: number, } | { "kind": "miss", reason: string, } | { "kind": "surface_params", u: number, v: number, u_acos: number | null, } | { "kind": "texture_coords", s: number, t: number, inside: boolean, };
+
+export type CylinderProbe = { cylinder: TextureCylinder, width: number, height: number, x: number, y: number, };
+
+export type CylinderAnswer = { hit: boolean, radius: number, height: number, point: [number, number, number] | null, 
+/**
+ * `u = atan2(y, x)`, accurate to a rounding everywhere, and the slide's `cos⁻¹(x/r)`.
+ */
+u: number | null, u_acos: number | null, v: number | null, s: number | null, t: number | null, 
+/**
+ * Back again: `M_T` and the surface point from `(s, t)`, and how far it lands from the
+ * point (the round trip's error).
+ */
+round_trip: number | null, steps: Array<MappingStep>, };
+
+export type FootprintProbe = { filter: TextureFilter, width: number, height: number, x: number, y: number, };
+
+export type FootprintAnswer = { hit: boolean, st: [number, number] | null, center: [number, number] | null, dx: [number, number] | null, dy: [number, number] | null, 
+/**
+ * `ρ = max(|dx|, |dy|)` and the footprint's area, in texels.
+ */
+size: number | null, area: number | null, traces: Array<FilterTrace>, };
+
+export type FilterTrace = { method: Method, steps: Array<FilterStep>, value: number, };
+
+export type FilterStep = { "kind": "footprint", center: [number, number], dx: [number, number], dy: [number, number], size: number, bounding_box: [[number, number], [number, number]], } | { "kind": "nearest", texel: [number, number], value: number, } | { "kind": "bilinear", level: number, x: number, y: number, texels: [[number, number], [number, number], [number, number], [number, number]], values: [number, number, number, number], weights: [number, number, number, number], value: number, } | { "kind": "level", rho: number, lambda: number, level: number, fraction: number, second_level_skipped: string | null, } | { "kind": "blend", values: [number, number], fraction: number, value: number, } | { "kind": "sat_box", corners: [[number, number], [number, number], [number, number], [number, number]], sums: [number, number, number, number], area: number, value: number, } | { "kind": "reference", lo: [number, number], hi: [number, number], texels: number, area: number, value: number, } | { "kind": "reference_parallelogram", corners: [[number, number], [number, number], [number, number], [number, number]], cells_clipped: number, cells_whole: number, area: number, value: number, };
+
+export type BumpMaps = { bump: BumpSpec, };
+
+export type BumpMapStats = { width: number, height: number, 
+/**
+ * `[min, max]` of `b` (surface units) and of `b_u`, `b_v` (per unit of texture space).
+ */
+b: [number, number], b_u: [number, number], b_v: [number, number], };
+
+export type DisplacementCompare = { slices: number, light: LightAngles, };
+
+export type DisplacementStats = { bump: SideStats, displaced: SideStats, 
+/**
+ * Pixels covered by one of the two outlines only.
+ */
+outline_pixels: number, 
+/**
+ * RMSE of the displaced mesh's outline against the exact displaced outline (720
+ * directions), and of the bump-mapped sphere's (its circle: `A/√2`).
+ */
+outline_rmse: number, bump_outline_rmse: number, };
+
+export type BumpProbe = { scene: BumpSphere, width: number, height: number, x: number, y: number, };
+
+export type BumpSphere = MappingScene;
+
+export type BumpAnswer = { hit: boolean, point: [number, number, number] | null, 
+/**
+ * Texture space `(s, t)` the bump map was read at, and the surface's `(u, v)`.
+ */
+st: [number, number] | null, uv: [number, number] | null, 
+/**
+ * The slide's steps: P_u, P_v, N, n; the map's finite differences (in texture space);
+ * the two terms; N' and its unit vector. `b_u`, `b_v` in the terms are per unit of the
+ * surface's (u, v), through `M_T⁻¹` (the chain rule).
+ */
+steps: Array<BumpStep>, b_u: number | null, b_v: number | null, 
+/**
+ * The angle between n and N' in degrees.
+ */
+tilt_deg: number | null, };
+
+export type BumpStep = { "kind": "surface", p_u: [number, number, number], p_v: [number, number, number], big_n: [number, number, number], n: [number, number, number], } | { "kind": "differences" } & Differences | { "kind": "terms", b_v_pu_x_n: [number, number, number], b_u_n_x_pv: [number, number, number], } | { "kind": "result", n_prime: [number, number, number], n_prime_unit: [number, number, number], };
+
+export type Differences = { 
+/**
+ * `b` at `u ± Δu` (or `u` itself where a one-sided difference is taken at a clamped edge).
+ */
+b_u_plus: number, b_u_minus: number, b_v_plus: number, b_v_minus: number, 
+/**
+ * The parameter distance between the two samples of each difference.
+ */
+span_u: number, span_v: number, b_u: number, b_v: number, };
+
+export type ImageCheck = { image: ImageSource, };
+
+export type ImageInfo = { width: number, height: number, };

@@ -1,0 +1,229 @@
+// The mapping widgets of slides 97–115. Numbers come from the data attributes the widgets set
+// from the core's stats and probe answers, and are checked against what the test derives on its
+// own: R = 2(N·V)N − V from N and V, the texture chain's M_T and pinhole projection, the quarter
+// cylinder's u = atan2(y, x), s = 2u/π, t = z/h, the counts a filter must read, a grid's facets.
+
+import type { Page } from '@playwright/test';
+import { test, expect, canvasHash, distinctColours } from './fixtures';
+
+// eslint-disable-next-line @typescript-eslint/no-explicit-any
+type Any = any;
+const W = (id: string) => `[data-widget=${id}]`;
+const attr = async (page: Page, id: string, name: string): Promise<Any> => JSON.parse((await page.locator(W(id)).getAttribute(name)) ?? 'null');
+
+async function open(page: Page, n: number, id: string) {
+  await page.goto(`./#/${n}`);
+  await expect(page.locator(W(id))).toHaveAttribute('data-ready', 'true', { timeout: 30_000 });
+}
+
+/** Sets a control and waits for the frame that shows it (the state it shows changes). */
+async function set(page: Page, id: string, path: string, value: number | string | boolean) {
+  const root = page.locator(W(id));
+  const before = await root.getAttribute('data-state');
+  await root.locator(`[data-param="${path}"]`).evaluate((e: HTMLInputElement | HTMLSelectElement, v) => {
+    if (e instanceof HTMLInputElement && e.type === 'checkbox') e.checked = v as boolean;
+    else e.value = String(v);
+    e.dispatchEvent(new Event(e instanceof HTMLInputElement && e.type === 'range' ? 'input' : 'change', { bubbles: true }));
+  }, value);
+  await expect.poll(() => root.getAttribute('data-state')).not.toBe(before);
+}
+
+async function click(page: Page, sel: string, fx: number, fy: number) {
+  const b = (await page.locator(sel).boundingBox())!;
+  await page.mouse.click(b.x + b.width * fx, b.y + b.height * fy);
+}
+
+const dot = (a: number[], b: number[]) => a.reduce((s, x, i) => s + x * b[i], 0);
+const sub = (a: number[], b: number[]) => a.map((x, i) => x - b[i]);
+const cross = (a: number[], b: number[]) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+const unit = (a: number[]) => a.map((x) => x / Math.hypot(...a));
+
+test('surface methods (97): each mapping does its lookups only when switched on', async ({ page, problems }) => {
+  await open(page, 97, 'surface-methods');
+  let st = await attr(page, 'surface-methods', 'data-stats');
+  expect(st.work.texture_samples).toBeGreaterThan(0);
+  expect(st.work.environment_lookups).toBe(0);
+  expect(st.work.bump_lookups).toBe(0);
+  await set(page, 'surface-methods', 'material.environment', true);
+  await expect.poll(async () => (await attr(page, 'surface-methods', 'data-stats')).work.environment_lookups).toBeGreaterThan(0);
+  await set(page, 'surface-methods', 'material.texture', false);
+  await expect.poll(async () => (await attr(page, 'surface-methods', 'data-stats')).work.texture_samples).toBe(0);
+  st = await attr(page, 'surface-methods', 'data-stats');
+  // Every covered pixel of the object reads the environment once (no texture any more).
+  expect(st.work.environment_lookups).toBeGreaterThan(1000);
+  expect(problems.list).toEqual([]);
+});
+
+test('environment mapping (98): the probe reflects V about N, and the map shows where R lands', async ({ page, problems }) => {
+  await open(page, 98, 'envmap-principle');
+  await click(page, `${W('envmap-principle')} canvas[data-index="0"]`, 0.45, 0.5);
+  await expect.poll(async () => (await attr(page, 'envmap-principle', 'data-probe'))?.hit).toBe(true);
+  const a = await attr(page, 'envmap-principle', 'data-probe');
+  const r = sub(a.normal.map((x: number) => 2 * dot(a.normal, a.view) * x), a.view);
+  for (let i = 0; i < 3; i++) expect(a.reflect[i]).toBeCloseTo(r[i], 5);
+  expect(a.n_dot_v).toBeCloseTo(dot(a.normal, a.view), 5);
+  expect(Math.hypot(...a.reflect)).toBeCloseTo(1, 5);
+  // The map point lies on the unfolded map's picture.
+  expect(a.map[0]).toBeGreaterThanOrEqual(0);
+  expect(a.map[0]).toBeLessThanOrEqual(256);
+  await expect(page.locator(`${W('envmap-principle')} [data-key="N·V"]`)).toHaveAttribute('data-value', String(a.n_dot_v));
+  // Another map kind changes the unfolded picture, not the lookup direction.
+  const before = await canvasHash(page, `${W('envmap-principle')} canvas[data-index="1"]`);
+  await set(page, 'envmap-principle', 'material.environment.map', 'latlong');
+  await expect.poll(() => canvasHash(page, `${W('envmap-principle')} canvas[data-index="1"]`)).not.toBe(before);
+  const b = await attr(page, 'envmap-principle', 'data-probe');
+  for (let i = 0; i < 3; i++) expect(b.reflect[i]).toBeCloseTo(a.reflect[i], 4);
+  expect(problems.list).toEqual([]);
+});
+
+test('environment filtering (101): box and cosine prefilter curves, blur changes the map', async ({ page, problems }) => {
+  await open(page, 101, 'envmap-filtering');
+  await expect.poll(async () => await attr(page, 'envmap-filtering', 'data-curves'), { timeout: 60_000 }).toEqual({ 'envmap-prefilter-box': 7, 'envmap-prefilter-cosine': 7 });
+  const before = await canvasHash(page, `${W('envmap-filtering')} canvas[data-index="1"]`);
+  await set(page, 'envmap-filtering', 'material.environment.blur', 0);
+  await expect.poll(() => canvasHash(page, `${W('envmap-filtering')} canvas[data-index="1"]`)).not.toBe(before);
+  expect(problems.list).toEqual([]);
+});
+
+test('surface detail (103): facets cost 2n² triangles and (n+1)² vertices, the texture two triangles', async ({ page, problems }) => {
+  await open(page, 103, 'surface-detail');
+  for (const n of [8, 20]) {
+    if (n !== 8) await set(page, 'surface-detail', 'checks', n);
+    await expect.poll(async () => (await attr(page, 'surface-detail', 'data-stats')).facets.triangles).toBe(2 * n * n);
+    const st = await attr(page, 'surface-detail', 'data-stats');
+    expect(st.facets.vertices).toBe((n + 1) * (n + 1));
+    expect(st.texture.triangles).toBe(2);
+    expect(st.texture.work.texture_samples).toBeGreaterThan(0);
+  }
+  expect(problems.list).toEqual([]);
+});
+
+test('texture chain (105): (s, t) → (u, v) by M_T, then onto the screen by the pinhole camera', async ({ page, problems }) => {
+  await open(page, 105, 'texture-principle');
+  const check = async (au: number) => {
+    const a = await attr(page, 'texture-principle', 'data-probe');
+    const p = (await attr(page, 'texture-principle', 'data-state')) as Any;
+    const [s, t] = a.texture;
+    const m = p.m_t;
+    const u = m.a_u * s + m.b_u * t + m.c_u, v = m.a_v * s + m.b_v * t + m.c_v;
+    expect(m.a_u).toBe(au);
+    expect(a.surface[0]).toBeCloseTo(u, 9);
+    expect(a.surface[1]).toBeCloseTo(v, 9);
+    const P = [0, 1, 2].map((i) => p.surface.origin[i] + u * p.surface.edge_u[i] + v * p.surface.edge_v[i]);
+    for (let i = 0; i < 3; i++) expect(a.point[i]).toBeCloseTo(P[i], 9);
+    // Projection: forward f, right r = f × up, up' = r × f; 192² pixels, y down.
+    const { eye, look_at, up, fov_deg } = p.look;
+    const f = unit(sub(look_at, eye)), r = unit(cross(f, up)), q = cross(r, f);
+    const d = sub(P, eye), k = Math.tan((fov_deg * Math.PI) / 360) * dot(d, f);
+    expect(a.screen[0]).toBeCloseTo(96 * (1 + dot(d, r) / k), 3);
+    expect(a.screen[1]).toBeCloseTo(96 * (1 - dot(d, q) / k), 3);
+  };
+  await check(1);
+  await set(page, 'texture-principle', 'm_t.a_u', 0.5);
+  await check(0.5);
+  // Probing the screen carries the pixel back; its footprint is marked in texture space.
+  await click(page, `${W('texture-principle')} canvas[data-index="2"]`, 0.5, 0.6);
+  await expect.poll(async () => (await attr(page, 'texture-principle', 'data-probe')).footprint).not.toBeNull();
+  expect(problems.list).toEqual([]);
+});
+
+test('texture scanning (107): every texel is accounted for, and finer texels leave fewer holes', async ({ page, problems }) => {
+  await open(page, 107, 'texture-scan');
+  const holes: number[] = [];
+  for (const n of [48, 256]) {
+    if (n !== 48) await set(page, 'texture-scan', 'texels', n);
+    await expect.poll(async () => (await attr(page, 'texture-scan', 'data-stats')).forward.texels).toBe(n * n);
+    const f = (await attr(page, 'texture-scan', 'data-stats')).forward;
+    expect(f.splatted + f.off_surface + f.behind_eye + f.off_screen + f.depth_rejected).toBe(n * n);
+    // A hole is a covered pixel no texel reached (texels may also land just outside coverage).
+    expect(f.holes).toBeGreaterThanOrEqual(Math.max(0, f.pixels_covered - f.pixels_hit));
+    expect(f.holes).toBeLessThanOrEqual(f.pixels_covered);
+    holes.push(f.holes);
+  }
+  expect(holes[1]).toBeLessThan(holes[0]);
+  expect(problems.list).toEqual([]);
+});
+
+test('texture samples (106): nearest reads one texel per sample, bilinear four', async ({ page, problems }) => {
+  await open(page, 106, 'texture-samples');
+  await expect(page.locator(`${W('texture-samples')} [data-role=status]`)).toContainText('never sampled');
+  for (const [filter, reads] of [['nearest', 1], ['bilinear', 4]] as const) {
+    await set(page, 'texture-samples', 'material.texture.filter', filter);
+    await expect.poll(async () => {
+      const w = (await attr(page, 'texture-samples', 'data-stats')).work;
+      return w.texel_reads / w.texture_samples;
+    }).toBe(reads);
+  }
+  expect(await distinctColours(page, `${W('texture-samples')} canvas[data-index="0"]`)).toBeGreaterThan(16);
+  expect(problems.list).toEqual([]);
+});
+
+test('quarter cylinder (110): u = atan2(y, x) = cos⁻¹(x/r), s = 2u/π, t = z/h at the probed pixel', async ({ page, problems }) => {
+  await open(page, 110, 'texture-cylinder');
+  for (const r of [1, 1.5]) {
+    if (r !== 1) await set(page, 'texture-cylinder', 'radius', r);
+    await click(page, `${W('texture-cylinder')} canvas[data-index="0"]`, 0.5, 0.55);
+    await expect.poll(async () => (await attr(page, 'texture-cylinder', 'data-probe'))?.radius).toBe(r);
+    const a = await attr(page, 'texture-cylinder', 'data-probe');
+    expect(a.hit).toBe(true);
+    const [x, y, z] = a.point;
+    expect(Math.hypot(x, y)).toBeCloseTo(r, 9);
+    expect(a.u).toBeCloseTo(Math.atan2(y, x), 12);
+    expect(a.u_acos).toBeCloseTo(Math.acos(x / r), 6);
+    expect(a.s).toBeCloseTo((2 * Math.atan2(y, x)) / Math.PI, 12);
+    expect(a.t).toBeCloseTo(z / 1.5, 12);
+    expect(a.round_trip).toBeLessThan(1e-9);
+    await expect(page.locator(`${W('texture-cylinder')} [data-key="s = 2u / π"] dd`)).toHaveText(a.s.toFixed(4));
+  }
+  expect(problems.list).toEqual([]);
+});
+
+test('anti-aliasing (112): mip-map and SAT beat nearest, skipped mip levels counted, the footprint measured', async ({ page, problems }) => {
+  await open(page, 112, 'texture-filter');
+  const st = await attr(page, 'texture-filter', 'data-stats');
+  const by = Object.fromEntries(st.methods.map((m: Any) => [m.method, m]));
+  expect(by.mipmap.rmse).toBeLessThan(by.nearest.rmse / 2);
+  expect(by.sat.rmse).toBeLessThan(by.nearest.rmse / 2);
+  expect(typeof by.mipmap.levels_never_sampled).toBe('number');
+  expect(by.nearest.levels_never_sampled).toBeNull();
+  await expect(page.locator(`${W('texture-filter')} [data-role=status]`)).toContainText(`mip levels never sampled: ${by.mipmap.levels_never_sampled}`);
+  // The footprint's size is its longer edge, its area the parallelogram dx × dy (in texels).
+  const a = await attr(page, 'texture-filter', 'data-probe');
+  expect(a.hit).toBe(true);
+  expect(a.size).toBeCloseTo(Math.max(Math.hypot(...a.dx), Math.hypot(...a.dy)), 6);
+  expect(a.area).toBeCloseTo(Math.abs(a.dx[0] * a.dy[1] - a.dx[1] * a.dy[0]), 3);
+  for (const t of a.traces) expect(t.value).toBeGreaterThanOrEqual(0), expect(t.value).toBeLessThanOrEqual(1);
+  await expect.poll(async () => await attr(page, 'texture-filter', 'data-curves'), { timeout: 120_000 }).toEqual({
+    'texfilter-nearest': 11,
+    'texfilter-bilinear': 11,
+    'texfilter-mipmap': 11,
+    'texfilter-sat': 11,
+  });
+  expect(problems.list).toEqual([]);
+});
+
+test('solid and procedural textures (113–115): T(x, y, z) evaluated per pixel, no 2D lookups', async ({ page, problems }) => {
+  await open(page, 113, 'solid-texture');
+  const st = await attr(page, 'solid-texture', 'data-stats');
+  expect(st.work.solid_evaluations).toBeGreaterThan(1000);
+  expect(st.work.texture_samples).toBe(0);
+  const wood = await canvasHash(page, `${W('solid-texture')} canvas[data-index="0"]`);
+  await set(page, 'solid-texture', 'material.solid.pattern', 'marble');
+  await expect.poll(() => canvasHash(page, `${W('solid-texture')} canvas[data-index="0"]`)).not.toBe(wood);
+  await open(page, 115, 'procedural');
+  const slice = await canvasHash(page, `${W('procedural')} canvas[data-index="0"]`);
+  await set(page, 'procedural', 'z', 1.1);
+  await expect.poll(() => canvasHash(page, `${W('procedural')} canvas[data-index="0"]`)).not.toBe(slice);
+  expect(await distinctColours(page, `${W('procedural')} canvas[data-index="1"]`)).toBeGreaterThan(16);
+  expect(problems.list).toEqual([]);
+});
+
+test('a link restores the parameters and the probed point', async ({ page, problems }) => {
+  const state = JSON.stringify({ radius: 1.25, height: 1.5, probe: [0, 0.5, 0.5] });
+  await page.goto(`./#/110?texture-cylinder=${encodeURIComponent(state)}`);
+  await expect(page.locator(W('texture-cylinder'))).toHaveAttribute('data-ready', 'true', { timeout: 30_000 });
+  const a = await attr(page, 'texture-cylinder', 'data-probe');
+  expect(a.radius).toBe(1.25);
+  expect((await attr(page, 'texture-cylinder', 'data-state')).probe).toEqual([0, 0.5, 0.5]);
+  expect(problems.list).toEqual([]);
+});

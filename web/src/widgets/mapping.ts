@@ -1,0 +1,239 @@
+// The mapping widgets (slides 97–115): one catalog scene of the core rendered into a row of
+// pictures, the slide's parameters as controls, a probe that asks the core what happens at the
+// pixel under the pointer (its numbers in a table, its points and outlines marked on the
+// pictures), and where the slide's method approximates, the core's error-against-run-time
+// curves. What each slide shows is a configuration (./mapping-presets*); this file only asks the
+// engine and shows its answers.
+
+import * as catalog from '../engine/catalog';
+import type { Curve } from '../engine/generated/core';
+import type { Image } from '../engine/protocol';
+import { onDrag, pointerLocal } from '../ui/canvas';
+import { offered, select, slider, toggle } from '../ui/controls';
+import { Kit } from '../ui/kit';
+import { Plot } from '../ui/plot';
+import type { MountFn } from '../ui/registry';
+import { getPath, layout, paint, setPath, showRows, type Mark } from './mapping-view';
+import './mapping.css';
+
+/** Parameters of a catalog entry, as the core's JSON. */
+// eslint-disable-next-line @typescript-eslint/no-explicit-any
+export type Params = any;
+
+export interface ControlSpec {
+  path: string;
+  label: string;
+  kind: 'slider' | 'select' | 'toggle';
+  min?: number;
+  max?: number;
+  step?: number;
+  digits?: number;
+  options?: { value: string; text: string }[];
+  /** A select whose options stand for whole values (`{type: 'room'}`): the value of each. */
+  values?: Record<string, unknown>;
+  /** A toggle's values when on and off (default true and false). */
+  on?: unknown;
+  off?: unknown;
+}
+
+export interface ProbeView {
+  rows: [string, string, number?][];
+  marks: Mark[];
+}
+
+export interface Config {
+  entry: string;
+  captions: string[];
+  /** Pictures per row (default: all in one row), and their order on screen (default: the core's). */
+  columns?: number;
+  order?: number[];
+  size: [number, number];
+  /** The slide's starting point, applied to the entry's defaults. */
+  start?: (p: Params) => void;
+  controls: ControlSpec[];
+  status: (stats: Params, p: Params) => string;
+  /** A second render, shown as the last picture (the environment map beside the object). */
+  extra?: { entry: string; params: (p: Params) => unknown; size: [number, number] };
+  probe?: {
+    trace: string;
+    /** The pictures a click probes, and where the probe starts (fractions of the picture). */
+    on: number[];
+    start: [number, number];
+    params: (p: Params, x: number, y: number, w: number, h: number, picture: number) => unknown;
+    show: (answer: Params, p: Params) => ProbeView;
+  };
+  plot?: {
+    /** `marked`: the experiment whose ladder the current setting is on. */
+    experiments: { name: string; label: string; colour: string; marked?: boolean }[];
+    params: unknown;
+    /** The current setting, ringed on the curves. */
+    mark?: (p: Params) => number;
+    x: string;
+    y: string;
+  };
+}
+
+export function widget(id: string, cfg: Config): MountFn {
+  return (root, ctx) => {
+    const ENTRY = catalog.scene(cfg.entry);
+    const kit = new Kit(root, ctx, layout(id, cfg.captions, !!cfg.plot, cfg.columns ?? cfg.captions.length, cfg.order));
+    const canvases = [...root.querySelectorAll<HTMLCanvasElement>('.mp-fig canvas')];
+    const images: (Image | null)[] = canvases.map(() => null);
+    let params: Params = catalog.defaults(ENTRY);
+    cfg.start?.(params);
+    let probeAt: { picture: number; fx: number; fy: number } | null = cfg.probe ? { picture: cfg.probe.on[0], fx: cfg.probe.start[0], fy: cfg.probe.start[1] } : null;
+    let marks: Mark[] = [];
+    const snapshot = () => ({ ...structuredClone(params), ...(probeAt ? { probe: [probeAt.picture, probeAt.fx, probeAt.fy] } : {}) });
+
+    function repaint() {
+      canvases.forEach((c, k) => {
+        const img = images[k];
+        if (img) paint(c, img, marks.filter((m) => m.on === k));
+      });
+    }
+
+    function buildControls() {
+      const box = kit.q('controls');
+      for (const c of cfg.controls) {
+        const value = getPath(params, c.path);
+        const set = (v: unknown) => {
+          setPath(params, c.path, v);
+          changed();
+        };
+        if (c.kind === 'slider') {
+          let r = { min: c.min ?? 0, max: c.max ?? 1 };
+          try {
+            r = offered(ENTRY, c.path, r);
+          } catch {
+            // A field inside a variant has no single range in the listing: the core checks it.
+          }
+          const s = slider({ key: c.path, label: c.label, min: r.min, max: r.max, step: c.step ?? 0.01, value: Number(value), digits: c.digits }, set);
+          box.append(s.el);
+        } else if (c.kind === 'select') {
+          const same = (k: string) => JSON.stringify(c.values![k]) === JSON.stringify(value) || (c.values![k] as Params)?.type === (value as Params)?.type;
+          const current = c.values ? Object.keys(c.values).find(same) ?? Object.keys(c.values)[0] : String(value);
+          box.append(select(c.path, c.label, c.options ?? [], current, (v) => set(c.values ? structuredClone(c.values[v]) : v)));
+        } else {
+          const on = c.on ?? true;
+          const isOn = JSON.stringify(value) === JSON.stringify(on);
+          box.append(toggle(c.path, c.label, isOn, (v) => set(structuredClone(v ? on : 'off' in c ? c.off : false))).el);
+        }
+      }
+    }
+
+    async function frame() {
+      const t0 = performance.now();
+      const [w, h] = cfg.size;
+      const main = kit.call(ctx.engine.render(id, cfg.entry, params, w, h, { onProgress: (d, t) => kit.progress(d, t, id) }));
+      const extra = cfg.extra ? kit.call(ctx.engine.render(`${id}:extra`, cfg.extra.entry, cfg.extra.params(params), ...cfg.extra.size)) : null;
+      const r = await main;
+      if (!r) return;
+      r.images.slice(0, canvases.length).forEach((img, k) => (images[k] = img));
+      const e = extra ? await extra : null;
+      if (e) images[canvases.length - 1] = e.images[0];
+      repaint();
+      const ms = performance.now() - t0;
+      root.dataset.stats = JSON.stringify(r.stats);
+      kit.status(`${cfg.status(r.stats, params)} · frame ${ms.toFixed(1)} ms (core ${r.coreMs.toFixed(1)})`);
+      await probe();
+      kit.frame(ms, snapshot());
+    }
+
+    async function probe() {
+      if (!cfg.probe || !probeAt) return;
+      const c = canvases[probeAt.picture];
+      const w = images[probeAt.picture]?.width ?? cfg.size[0];
+      const h = images[probeAt.picture]?.height ?? cfg.size[1];
+      const a = await kit.call(ctx.engine.trace<Params>(`${id}:probe`, cfg.probe.trace, cfg.probe.params(params, probeAt.fx * w, probeAt.fy * h, w, h, probeAt.picture)));
+      if (!a || !c) return;
+      const view = cfg.probe.show(a, params);
+      marks = [{ on: probeAt.picture, points: [[probeAt.fx, probeAt.fy]], colour: '#ffd166' }, ...view.marks];
+      root.dataset.probe = JSON.stringify(a);
+      showRows(kit.q('probe'), view.rows);
+      repaint();
+    }
+
+    function changed(report = true) {
+      if (report) kit.report(snapshot());
+      void frame();
+    }
+
+    // A click or drag on a probed picture asks the core about the pixel under the pointer.
+    for (const k of cfg.probe?.on ?? []) {
+      const c = canvases[k];
+      c.classList.add('mp-probed');
+      kit.onDestroy(
+        onDrag(c, (ev) => {
+          const { x, y } = pointerLocal(c, ev);
+          probeAt = { picture: k, fx: Math.min(1, Math.max(0, x / (c.offsetWidth || 1))), fy: Math.min(1, Math.max(0, y / (c.offsetHeight || 1))) };
+          kit.report(snapshot());
+          void probe().then(() => kit.frame(Number(root.dataset.frameMs ?? 0), snapshot()));
+        }),
+      );
+      c.addEventListener('keydown', (ev) => {
+        const step: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
+        const d = step[ev.key];
+        if (!d || !probeAt) return;
+        ev.preventDefault();
+        ev.stopPropagation();
+        const f = ev.shiftKey ? 0.1 : 0.02;
+        probeAt = { picture: k, fx: Math.min(1, Math.max(0, probeAt.fx + d[0] * f)), fy: Math.min(1, Math.max(0, probeAt.fy + d[1] * f)) };
+        void probe();
+      });
+    }
+
+    // The error curves do not depend on the controls: measured once, after the first frame.
+    const plotCfg = cfg.plot;
+    const curves: Record<string, Curve> = {};
+    const plot = plotCfg ? new Plot(kit.q('plot'), { x: { label: plotCfg.x, log: true }, y: { label: plotCfg.y, log: true }, height: 120 }) : null;
+    if (plot) kit.onDestroy(() => plot.destroy());
+    function redrawPlot() {
+      if (!plot || !plotCfg) return;
+      const setting = plotCfg.mark?.(params);
+      const series = plotCfg.experiments
+        .filter((e) => curves[e.name])
+        .map((e) => {
+          const pts = curves[e.name].points.filter((p) => p.seconds > 0 && p.error > 0 && Number.isFinite(p.error));
+          const mark = e.marked ? pts.findIndex((p) => p.setting === setting) : -1;
+          return { label: e.label, colour: e.colour, x: pts.map((p) => p.seconds * 1e3), y: pts.map((p) => p.error), mark: mark < 0 ? undefined : mark };
+        });
+      if (series.length) plot.set(series);
+      root.dataset.curves = JSON.stringify(Object.fromEntries(Object.entries(curves).map(([k, c]) => [k, c.points.length])));
+      const first = Object.values(curves)[0];
+      const caption = kit.q('plot-caption');
+      if (first) caption.textContent = `${first.metric.toUpperCase()} against ms over each ladder${setting === undefined ? '' : `; ringed: now ${setting}`}`;
+      caption.title = Object.values(curves).map((c) => `${c.knob}: ${c.reference}`).join('\n');
+    }
+    async function measure() {
+      if (!plotCfg) return;
+      for (const e of plotCfg.experiments) {
+        const total = catalog.experiment(e.name).settings.length;
+        const c = await kit.call(
+          ctx.engine.experiment(`${id}:curve`, e.name, plotCfg.params, (partial) => {
+            curves[e.name] = partial;
+            kit.progress(partial.points.length, total, `${id}:curve`);
+            redrawPlot();
+          }),
+        );
+        if (!c) return;
+        curves[e.name] = c;
+        redrawPlot();
+      }
+    }
+
+    void (async () => {
+      const restored = await kit.restore<Params>(cfg.entry, ['probe']);
+      if (kit.destroyed) return;
+      if (ctx.initialState !== undefined) params = restored.params;
+      const p = restored.own.probe;
+      if (cfg.probe && Array.isArray(p) && p.length === 3 && cfg.probe.on.includes(p[0]) && p.slice(1).every((v) => typeof v === 'number' && v >= 0 && v <= 1))
+        probeAt = { picture: p[0], fx: p[1], fy: p[2] };
+      kit.showProblems(restored.problems);
+      buildControls();
+      changed(false);
+      kit.later(() => void measure(), 300);
+    })();
+
+    return { state: snapshot, destroy: () => kit.destroy() };
+  };
+}
