@@ -227,3 +227,16 @@ test('a link restores the parameters and the probed point', async ({ page, probl
   expect((await attr(page, 'texture-cylinder', 'data-state')).probe).toEqual([0, 0.5, 0.5]);
   expect(problems.list).toEqual([]);
 });
+
+test('the German slide (108) names the spaces in German; arrow keys move the probe, not the slide', async ({ page, problems }) => {
+  await open(page, 108, 'texture-dt');
+  await expect(page.locator(`${W('texture-dt')} figcaption`).first()).toHaveText('Textur-Raum (s, t)');
+  await expect(page.locator(`${W('texture-dt')} [data-role=status]`)).toContainText('Strahlen');
+  await open(page, 110, 'texture-cylinder');
+  const before = (await attr(page, 'texture-cylinder', 'data-probe')).point;
+  await page.locator(`${W('texture-cylinder')} canvas[data-index="0"]`).focus();
+  await page.keyboard.press('ArrowRight');
+  await expect.poll(async () => (await attr(page, 'texture-cylinder', 'data-probe')).point).not.toEqual(before);
+  await expect(page.locator('#app')).toHaveAttribute('data-slide', '110');
+  expect(problems.list).toEqual([]);
+});

@@ -17,6 +17,9 @@ const filter = (path: string): ControlSpec => ({
 });
 
 const SPACES = ['texture', 'surface', 'screen'] as const;
+const ENGLISH = ['texture space', 'object space', 'image space'];
+const GERMAN = ['Textur-Raum', 'Objekt-Raum', 'Bild-Raum'];
+
 
 function chainView(a: Params, words: string[]): ProbeView {
   const rows: [string, string, number?][] = [
@@ -33,14 +36,16 @@ function chainView(a: Params, words: string[]): ProbeView {
 }
 
 function chain(words: string[], controls: ControlSpec[], from: 0 | 2 = 0): Config {
+  const german = words === GERMAN;
   return {
     entry: 'texture-chain',
     captions: [`${words[0]} (s, t)`, `${words[1]} (u, v)`, `${words[2]} (x, y)`],
     size: [192, 192],
     controls,
     status: (st) =>
-      `det M_T ${num(st.determinant)} · ${count(st.inverse.rays)} rays for ${count(st.inverse.covered)} covered pixels · ` +
-      `${count(st.inverse.filter.texel_reads)} texel reads` +
+      (german
+        ? `det M_T ${num(st.determinant)} · ${count(st.inverse.rays)} Strahlen für ${count(st.inverse.covered)} bedeckte Pixel · ${count(st.inverse.filter.texel_reads)} gelesene Texel`
+        : `det M_T ${num(st.determinant)} · ${count(st.inverse.rays)} rays for ${count(st.inverse.covered)} covered pixels · ${count(st.inverse.filter.texel_reads)} texel reads`) +
       (st.inverse.filter.skipped.length ? ` · skipped: ${st.inverse.filter.skipped.map((s: Params) => `${s.work} ×${count(s.count)} (${s.reason})`).join(', ')}` : ''),
     probe: {
       trace: 'texture-chain-probe',
@@ -53,13 +58,14 @@ function chain(words: string[], controls: ControlSpec[], from: 0 | 2 = 0): Confi
   };
 }
 
-const ENGLISH = ['texture space', 'object space', 'image space'];
-const GERMAN = ['Textur-Raum', 'Objekt-Raum', 'Bild-Raum'];
 
 export const TEXTURE_PRESETS: Record<string, Config> = {
   'surface-detail': {
     entry: 'surface-detail',
-    captions: ['facets (one colour each)', 'one polygon with a texture'],
+    // The textured polygon comes first in the page, the facets are shown first (left).
+    captions: ['one polygon with a texture', 'facets (one colour each)'],
+    pictures: [1, 0],
+    order: [1, 0],
     size: [224, 224],
     controls: [
       { path: 'checks', label: 'checks per side', kind: 'slider', min: 1, max: 64, step: 1, digits: 0 },
@@ -71,11 +77,13 @@ export const TEXTURE_PRESETS: Record<string, Config> = {
       `texture: ${count(st.texture.triangles)} triangles, ${count(st.texture.work.texture_samples)} texture samples, ${num(st.texture.ms, 2)} ms`,
   },
   'texture-principle': chain(ENGLISH, [filter('filter'), MT[0], MT[4]]),
-  'texture-dt': chain(GERMAN, [filter('filter'), ...MT]),
+  'texture-dt': chain(GERMAN, [{ ...filter('filter'), label: 'Filter' }, ...MT]),
   'texture-inverse': chain(ENGLISH, [filter('filter'), MT[0], MT[4]], 2),
   'texture-scan': {
     entry: 'texture-scan',
-    captions: ['texture scanning (s, t) → (x, y)', 'inverse scanning (x, y) → (s, t)'],
+    captions: ['inverse scanning (x, y) → (s, t)', 'texture scanning (s, t) → (x, y)'],
+    pictures: [1, 0],
+    order: [1, 0],
     size: [224, 224],
     controls: [{ path: 'texels', label: 'texels per side', kind: 'slider', min: 8, max: 512, step: 8, digits: 0 }, filter('filter'), MT[0], MT[4]],
     status: (st) => {

@@ -16,7 +16,7 @@ export interface Mark {
 export function layout(id: string, captions: string[], plot: boolean, columns: number, order?: number[]): string {
   const figures = captions
     .map(
-      (c, k) => `<figure class="mp-fig" style="order:${order?.[k] ?? k}"><canvas data-role="${k === 0 ? 'image' : `image-${k}`}" data-index="${k}" tabindex="0"
+      (c, k) => `<figure class="mp-fig" style="order:${order?.[k] ?? k}"><canvas data-role="${k === 0 ? 'image' : `image-${k}`}" data-index="${k}"
         aria-label="${c}"></canvas><figcaption>${c}</figcaption></figure>`,
     )
     .join('');

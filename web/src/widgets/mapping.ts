@@ -47,6 +47,8 @@ export interface Config {
   /** Pictures per row (default: all in one row), and their order on screen (default: the core's). */
   columns?: number;
   order?: number[];
+  /** Which of the render's images each picture shows (default: the k-th). */
+  pictures?: number[];
   size: [number, number];
   /** The slide's starting point, applied to the entry's defaults. */
   start?: (p: Params) => void;
@@ -128,7 +130,7 @@ export function widget(id: string, cfg: Config): MountFn {
       const extra = cfg.extra ? kit.call(ctx.engine.render(`${id}:extra`, cfg.extra.entry, cfg.extra.params(params), ...cfg.extra.size)) : null;
       const r = await main;
       if (!r) return;
-      r.images.slice(0, canvases.length).forEach((img, k) => (images[k] = img));
+      canvases.forEach((_, k) => (images[k] = r.images[cfg.pictures?.[k] ?? k] ?? images[k]));
       const e = extra ? await extra : null;
       if (e) images[canvases.length - 1] = e.images[0];
       repaint();
@@ -162,6 +164,8 @@ export function widget(id: string, cfg: Config): MountFn {
     for (const k of cfg.probe?.on ?? []) {
       const c = canvases[k];
       c.classList.add('mp-probed');
+      c.tabIndex = 0;
+      c.setAttribute('aria-label', `${c.getAttribute('aria-label')}; click or drag to probe a pixel, or move the probe with the arrow keys`);
       kit.onDestroy(
         onDrag(c, (ev) => {
           const { x, y } = pointerLocal(c, ev);
