@@ -215,6 +215,23 @@ test('solid and procedural textures (113–115): T(x, y, z) evaluated per pixel,
   await set(page, 'procedural', 'z', 1.1);
   await expect.poll(() => canvasHash(page, `${W('procedural')} canvas[data-index="0"]`)).not.toBe(slice);
   expect(await distinctColours(page, `${W('procedural')} canvas[data-index="1"]`)).toBeGreaterThan(16);
+  // With a = 0, I = sin(f·x) does not depend on y: every column of the slice is one colour,
+  // and the columns vary along x.
+  await set(page, 'procedural', 'solid.pattern.amount', 0);
+  const cols = await page.locator(`${W('procedural')} canvas[data-index="0"]`).evaluate((c: HTMLCanvasElement) => {
+    const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+    let worst = 0;
+    const top = new Set<number>();
+    for (let x = 0; x < c.width; x++) {
+      const seen = new Set<number>();
+      for (let y = 0; y < c.height; y++) seen.add(d[4 * (y * c.width + x)]);
+      worst = Math.max(worst, ...[...seen].map((v) => Math.abs(v - d[4 * x])));
+      top.add(d[4 * x]);
+    }
+    return { worst, distinct: top.size };
+  });
+  expect(cols.worst).toBeLessThanOrEqual(1);
+  expect(cols.distinct).toBeGreaterThan(16);
   expect(problems.list).toEqual([]);
 });
 

@@ -99,13 +99,18 @@ export const FILTER_PRESETS: Record<string, Config> = {
     entry: 'procedural-slice',
     captions: ['T(x, y, z) on the plane z = const', 'the noise that disturbs it'],
     size: [224, 224],
-    start: (p) => (p.solid.pattern = { type: 'marble' }),
+    // The slide's example: marble, regular stripes sin(x + a·noise) disturbed by noise.
+    start: (p) => {
+      p.solid.pattern = { type: 'marble' };
+      p.solid.tint = [0.95, 0.93, 0.9];
+    },
     controls: [
-      pattern('solid.pattern'),
+      { path: 'solid.pattern.amount', label: 'a <small>(noise amount)</small>', kind: 'slider', min: 0, max: 20, step: 0.1, digits: 1 },
+      { path: 'solid.pattern.frequency', label: 'stripe frequency', kind: 'slider', min: 0.5, max: 12, step: 0.1, digits: 1 },
+      { path: 'solid.pattern.octaves', label: 'noise octaves', kind: 'slider', min: 1, max: 8, step: 1, digits: 0 },
       { path: 'z', label: 'z of the slice', kind: 'slider', min: -2, max: 2, step: 0.02 },
-      { path: 'extent', label: 'extent', kind: 'slider', min: 0.2, max: 4, step: 0.05 },
       { path: 'solid.seed', label: 'noise seed', kind: 'slider', min: 0, max: 20, step: 1, digits: 0 },
     ],
-    status: (_st, p) => `pattern ${p.solid.pattern.type} · slice z = ${num(p.z, 2)} · seed ${p.solid.seed}`,
+    status: (_st, p) => `marble: I = sin(f·x + a·turbulence) with f = ${num(p.solid.pattern.frequency, 1)}, a = ${num(p.solid.pattern.amount, 1)} · slice z = ${num(p.z, 2)} · seed ${p.solid.seed}`,
   },
 };

@@ -229,6 +229,9 @@ export function widget(id: string, cfg: Config): MountFn {
       const restored = await kit.restore<Params>(cfg.entry, ['probe']);
       if (kit.destroyed) return;
       if (ctx.initialState !== undefined) params = restored.params;
+      // The slide's start may name a variant by its tag only: the core fills in its defaults.
+      else if (cfg.start) params = (await ctx.engine.sanitize<Params>(cfg.entry, params)).value;
+      if (kit.destroyed) return;
       const p = restored.own.probe;
       if (cfg.probe && Array.isArray(p) && p.length === 3 && cfg.probe.on.includes(p[0]) && p.slice(1).every((v) => typeof v === 'number' && v >= 0 && v <= 1))
         probeAt = { picture: p[0], fx: p[1], fy: p[2] };
