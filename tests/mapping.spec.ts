@@ -257,3 +257,42 @@ test('the German slide (108) names the spaces in German; arrow keys move the pro
   await expect(page.locator('#app')).toHaveAttribute('data-slide', '110');
   expect(problems.list).toEqual([]);
 });
+
+test('inverse transformation (109): the pixel footprint is the pixel corners traced back onto the plane', async ({ page, problems }) => {
+  await open(page, 109, 'texture-inverse');
+  const a = await attr(page, 'texture-inverse', 'data-probe');
+  const p = await attr(page, 'texture-inverse', 'data-state');
+  const [, fx, fy] = p.probe;
+  const { eye, look_at, up, fov_deg } = p.look;
+  const f = unit(sub(look_at, eye)), r = unit(cross(f, up)), q = cross(r, f);
+  const tan = Math.tan((fov_deg * Math.PI) / 360);
+  const [x0, y0] = [Math.floor(fx * 192), Math.floor(fy * 192)];
+  const corners = [[0, 0], [1, 0], [1, 1], [0, 1]].map(([dx, dy]) => {
+    // The ray through the pixel corner, meeting the plane z = 0 spanned by the surface's edges.
+    const sx = ((x0 + dx) / 96 - 1) * tan, sy = (1 - (y0 + dy) / 96) * tan;
+    const d = f.map((v, i) => v + sx * r[i] + sy * q[i]);
+    const P = eye.map((e: number, i: number) => e + (-eye[2] / d[2]) * d[i]);
+    const rel = sub(P, p.surface.origin);
+    return [dot(rel, p.surface.edge_u) / dot(p.surface.edge_u, p.surface.edge_u), dot(rel, p.surface.edge_v) / dot(p.surface.edge_v, p.surface.edge_v)];
+  });
+  // M_T is the identity here, so (s, t) = (u, v).
+  expect(p.m_t).toEqual({ a_u: 1, b_u: 0, c_u: 0, a_v: 0, b_v: 1, c_v: 0 });
+  for (let k = 0; k < 4; k++) for (let i = 0; i < 2; i++) expect(a.footprint[k][i]).toBeCloseTo(corners[k][i], 6);
+  expect(problems.list).toEqual([]);
+});
+
+test('environment calculation (99): the reflected pixel area surrounds R, and averaging it changes the picture', async ({ page, problems }) => {
+  await open(page, 99, 'envmap-calculation');
+  const a = await attr(page, 'envmap-calculation', 'data-probe');
+  expect(a.hit).toBe(true);
+  const xs = a.area.map((c: number[]) => c[0]), ys = a.area.map((c: number[]) => c[1]);
+  expect(a.map[0]).toBeGreaterThanOrEqual(Math.min(...xs) - 1e-6);
+  expect(a.map[0]).toBeLessThanOrEqual(Math.max(...xs) + 1e-6);
+  expect(a.map[1]).toBeGreaterThanOrEqual(Math.min(...ys) - 1e-6);
+  expect(a.map[1]).toBeLessThanOrEqual(Math.max(...ys) + 1e-6);
+  const sel = `${W('envmap-calculation')} canvas[data-index="0"]`;
+  const averaged = await canvasHash(page, sel);
+  await set(page, 'envmap-calculation', 'material.environment.area', false);
+  await expect.poll(() => canvasHash(page, sel)).not.toBe(averaged);
+  expect(problems.list).toEqual([]);
+});
