@@ -296,3 +296,25 @@ test('environment calculation (99): the reflected pixel area surrounds R, and av
   await expect.poll(() => canvasHash(page, sel)).not.toBe(averaged);
   expect(problems.list).toEqual([]);
 });
+
+test('every choice a mapping widget offers renders without an error', async ({ page, problems }) => {
+  test.setTimeout(240_000);
+  const bad: string[] = [];
+  for (const [n, id] of [[98, 'envmap-principle'], [99, 'envmap-calculation'], [106, 'texture-samples'], [113, 'solid-texture']] as const) {
+    await open(page, n, id);
+    const root = page.locator(W(id));
+    for (const sel of await root.locator('select').all()) {
+      const key = await sel.getAttribute('data-param');
+      for (const v of await sel.locator('option').evaluateAll((os) => os.map((o) => (o as HTMLOptionElement).value))) {
+        if ((await sel.inputValue()) === v) continue;
+        const before = await root.getAttribute('data-state');
+        await sel.selectOption(v);
+        await expect.poll(async () => (await root.getAttribute('data-error')) || (await root.getAttribute('data-state')) !== before).toBeTruthy();
+        const err = await root.getAttribute('data-error');
+        if (err) bad.push(`${id} ${key}=${v}: ${err}`);
+      }
+    }
+  }
+  expect(bad).toEqual([]);
+  expect(problems.list).toEqual([]);
+});

@@ -120,9 +120,9 @@ export const ENV_PRESETS: Record<string, Config> = {
     },
   },
   'envmap-principle': envmap(() => {}, [objects(['teapot', 'sphere', 'cylinder', 'cube']), mapKind, source, orbit]),
+  // Averaging an area reads the cube map's prefiltered levels: no other map kind offered here.
   'envmap-calculation': envmap((p) => (p.material.environment.area = true), [
     { path: 'material.environment.area', label: 'average the reflected pixel area', kind: 'toggle' },
-    mapKind,
     objects(['sphere', 'teapot', 'cylinder', 'cube']),
     orbit,
   ]),
