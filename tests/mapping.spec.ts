@@ -6,8 +6,8 @@
 import type { Page } from '@playwright/test';
 import { test, expect, canvasHash, distinctColours } from './fixtures';
 
-// eslint-disable-next-line @typescript-eslint/no-explicit-any
-type Any = any;
+/** The widgets' data attributes, read as the core's JSON. */
+type Any = any; // eslint-disable-line @typescript-eslint/no-explicit-any
 const W = (id: string) => `[data-widget=${id}]`;
 const attr = async (page: Page, id: string, name: string): Promise<Any> => JSON.parse((await page.locator(W(id)).getAttribute(name)) ?? 'null');
 

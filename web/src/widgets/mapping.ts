@@ -16,8 +16,10 @@ import type { MountFn } from '../ui/registry';
 import { getPath, layout, paint, setPath, showRows, type Mark } from './mapping-view';
 import './mapping.css';
 
-/** Parameters of a catalog entry, as the core's JSON. */
-// eslint-disable-next-line @typescript-eslint/no-explicit-any
+/** Parameters, stats and probe answers of the entry a preset names, as the core's JSON. One
+ * widget serves many entries, so each preset reads its own entry's fields (named by the types
+ * in ../engine/generated/core). */
+// eslint-disable-next-line @typescript-eslint/no-explicit-any -- see above
 export type Params = any;
 
 export interface ControlSpec {
