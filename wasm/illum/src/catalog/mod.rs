@@ -9,6 +9,11 @@
 
 mod accel;
 mod illumination;
+mod mapping;
+mod mapping_chain;
+mod mapping_figures;
+mod mapping_presets;
+mod mapping_probes;
 mod radiosity;
 mod scenes;
 mod session;
@@ -16,6 +21,21 @@ mod traces;
 
 pub use accel::{AccelCompare, Pick, Raycast, RaycastStats, RaycastWork};
 pub use illumination::*;
+pub use mapping::{
+    BumpBackSide, BumpCoin, BumpGrazing, BumpGrid, BumpShadows, BumpSilhouette, BumpSphere,
+    BumpStrawberry, Envmap, MappingScene, MappingStats, MultiAnnotations, MultiBump,
+    MultiBumpEnvTexture, MultiDirt, MultiLightMap, SolidScene, TextureSamples, TexturedWork,
+};
+pub use mapping_chain::{ChainStats, Look, ScanStats, TextureChain, TextureCylinder, TextureScan};
+pub use mapping_figures::{
+    BumpMapStats, BumpMaps, DisplacementCompare, DisplacementStats, EnvmapImage,
+    FilterCompareStats, FilterMethodStats, ProceduralSlice, SideStats, SurfaceDetail, SurfaceStats,
+    TextureFilter,
+};
+pub use mapping_probes::{
+    BumpAnswer, BumpProbe, ChainAnswer, ChainProbe, CylinderAnswer, CylinderProbe, EnvmapAnswer,
+    EnvmapProbe, FootprintAnswer, FootprintProbe, ImageCheck, ImageInfo, Space,
+};
 pub use radiosity::{
     ConvergencePoint, FormFactorAnswer, FormFactorKind, FormFactorRequest, FormFactorShare,
     HemicubeRequest, HemicubeStatsView, Interpolation, LinkLine, LinksAnswer, LinksRequest,
@@ -232,6 +252,8 @@ pub fn catalog() -> &'static Catalog {
         traces.extend(radiosity::traces());
         scenes.extend(illumination::scenes());
         traces.extend(illumination::traces());
+        scenes.extend(mapping::scenes());
+        traces.extend(mapping::traces());
         Catalog {
             scenes,
             traces,

@@ -281,6 +281,12 @@ pub struct SceneFileStats {
 }
 
 fn scene_file(session: &mut Session, p: SceneFile, screen: &Screen) -> Result<Rendered, Error> {
+    let options = Options {
+        cull_back_faces: p.cull_back_faces,
+    };
+    if super::mapping::has_detail(&p.scene) {
+        return super::mapping::scene_file(session, &p.scene, p.shading, &options, screen);
+    }
     let rows = screen.rows()?;
     let meshes = p
         .scene
@@ -289,9 +295,6 @@ fn scene_file(session: &mut Session, p: SceneFile, screen: &Screen) -> Result<Re
         .map(|o| mesh_of(session, o))
         .collect::<Result<Vec<_>, _>>()?;
     let refs: Vec<&Mesh> = meshes.iter().map(|m| m.as_ref()).collect();
-    let options = Options {
-        cull_back_faces: p.cull_back_faces,
-    };
     let frame = render_meshes(
         &p.scene,
         &refs,

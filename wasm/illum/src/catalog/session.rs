@@ -13,7 +13,7 @@ use std::cell::RefCell;
 use std::rc::Rc;
 
 /// How many built things a session keeps (least recently used ones go first).
-pub const CAPACITY: usize = 12;
+pub const CAPACITY: usize = 24;
 
 /// What a request found in the session's store and what it had to build.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, ts_rs::TS)]

@@ -122,7 +122,7 @@ pub struct Renderer {
     probed: Option<(Vec3, Vec3)>,
 }
 
-fn check_mesh(mesh: &Mesh) -> Result<(), Error> {
+pub(super) fn check_mesh(mesh: &Mesh) -> Result<(), Error> {
     let n = mesh.positions.len();
     if mesh.normals.len() != n || mesh.uvs.len() != n {
         return Err(Error::Invalid(format!(
@@ -216,7 +216,7 @@ impl Target<'_> {
         }
     }
 
-    fn fill_screen<const N: usize>(
+    pub(super) fn fill_screen<const N: usize>(
         &mut self,
         tri: [(DVec2, [f32; N]); 3],
         shade: &mut impl FnMut(u32, &[f32; N]) -> Vec3,
@@ -595,6 +595,19 @@ pub fn draw_scene(
             scene.objects.len()
         )));
     }
+    let (lighting, skipped) = scene_lighting(scene);
+    renderer.clear();
+    let mut stats = Stats::default();
+    for (k, mesh) in meshes.iter().enumerate() {
+        let material = scene.material_of(k).coefficients::<Vec3>();
+        stats += renderer.draw(mesh, &material, &scene.camera, &lighting, shading, options)?;
+    }
+    Ok((stats, skipped))
+}
+
+/// The lighting of `scene` as the polygon renderer uses it (the scene's plan in f32), and what
+/// the plan skipped — shadows among it, which the polygon renderer never casts.
+pub fn scene_lighting(scene: &Scene) -> (Lighting<Vec3>, Vec<Skipped>) {
     let mut plan = plan(scene);
     let lighting = plan.lighting::<Vec3>(scene);
     // The polygon renderer casts no shadow feelers at all: say so where the scene has shadows.
@@ -605,13 +618,7 @@ pub fn draw_scene(
             "the polygon renderer casts no shadow feelers (the ray tracer does)",
         ));
     }
-    renderer.clear();
-    let mut stats = Stats::default();
-    for (k, mesh) in meshes.iter().enumerate() {
-        let material = scene.material_of(k).coefficients::<Vec3>();
-        stats += renderer.draw(mesh, &material, &scene.camera, &lighting, shading, options)?;
-    }
-    Ok((stats, plan.skipped))
+    (lighting, plan.skipped)
 }
 
 /// [`draw_scene`] into a fresh renderer for the band `rows` of a `width × height` screen, as a

@@ -117,7 +117,7 @@ impl Spheres {
             ..Scene::default()
         };
         s.materials
-            .insert(super::object::DEFAULT_MATERIAL.into(), ball.material);
+            .insert(super::object::DEFAULT_MATERIAL.into(), ball.material.into());
         s
     }
 

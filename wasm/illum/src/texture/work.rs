@@ -4,7 +4,9 @@
 use serde::Serialize;
 
 /// One kind of skipped work, how often it was skipped, and the reason.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+/// (In TypeScript `SkippedWork`: the scene's `Skipped` names a pass, this a counted kind.)
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, ts_rs::TS)]
+#[ts(rename = "SkippedWork")]
 pub struct Skipped {
     pub work: &'static str,
     pub reason: &'static str,
@@ -12,7 +14,7 @@ pub struct Skipped {
 }
 
 /// The skipped work of one run, one entry per kind, in the order first seen.
-#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Default, PartialEq, Eq, Serialize, ts_rs::TS)]
 #[serde(transparent)]
 pub struct Skips(pub Vec<Skipped>);
 

@@ -127,10 +127,10 @@ impl TeapotTerms {
         }
         for m in s.materials.values_mut() {
             if !self.diffuse {
-                m.kd = Rgb::grey(0.0);
+                m.model.kd = Rgb::grey(0.0);
             }
             if !self.specular {
-                m.ks = Rgb::grey(0.0);
+                m.model.ks = Rgb::grey(0.0);
             }
         }
         s
@@ -368,9 +368,9 @@ impl AmbientScene {
             ..Scene::default()
         };
         s.materials
-            .insert("teapot".into(), material(self.teapot_ka, 0.6, 0.3));
+            .insert("teapot".into(), material(self.teapot_ka, 0.6, 0.3).into());
         s.materials
-            .insert("cone".into(), material(self.cone_ka, 0.6, 0.2));
+            .insert("cone".into(), material(self.cone_ka, 0.6, 0.2).into());
         s
     }
 }
