@@ -293,6 +293,7 @@ test('gather-vs-shoot: Gauss–Seidel sweeps converge to the direct solution', a
 test('the setting menu opens another slide’s example, and a change of one’s own leaves it', async ({ page, problems }) => {
   await page.goto('./#/71');
   const root = page.locator('[data-widget=radiosity-scene]');
+  await expect(root).toHaveAttribute('data-ready', 'true');
   await expect(root).toHaveAttribute('data-preset', 'direct');
   expect((await state(root)).bounces).toBe(1);
   await root.locator('select[data-param=preset]').selectOption('furnace');

@@ -105,7 +105,8 @@ export const mount: MountFn = (root, ctx) => {
     if (st.show !== 'reflectance') root.dataset.max = JSON.stringify(st.max);
     root.dataset.cache = JSON.stringify(r.stats.cache);
     root.dataset.shown = st.show;
-    kit.frame(ms, snapshot());
+    // The reflectances only hold the place while the first solve runs: not yet a frame.
+    if (st.show !== 'reflectance') kit.frame(ms, snapshot());
   }
 
   /** Renders the new state, solving first when what is solved changed. */
