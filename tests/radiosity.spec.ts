@@ -220,6 +220,9 @@ test('form-factor: opposed unit squares give the closed forms, by every method',
   // The centre of i sees the square as four rectangles over their corners; the covered share of
   // the base circle is that point's form factor.
   expect(Math.abs((await value('nusselt')) - 4 * pointToRectangleCorner(0.5, 0.5, 1))).toBeLessThan(3e-3);
+  // The error-against-time plot: the core's hemicube and Monte Carlo experiments, both measured.
+  await expect.poll(async () => JSON.parse((await root.getAttribute('data-curves')) ?? '[]'), { timeout: 30_000 }).toEqual(['hemicube', 'montecarlo']);
+  await expect(root.locator('[data-role=plot-caption]')).toContainText('Howell');
   // Reciprocity with equal areas: F_ji = F_ij.
   await expect(root.locator('[data-role=geometry]')).toContainText(`F_ij A_i/A_j = ${exact.toFixed(6)}`.replace(/_([a-z])/g, '$1'));
   expect(problems.list).toEqual([]);
