@@ -36,7 +36,7 @@ export const PRESETS: Preset<State>[] = [
     key: 'furnace',
     text: 'closed furnace, ρ = 0.9',
     slides: [74, 75],
-    state: { scene: 'furnace', rho: 0.9, mesh: true, interpolation: 'flat', yaw: 35, pitch: 20 },
+    state: { scene: 'furnace', rho: 0.9, mesh: true, interpolation: 'flat', exposure: 0.08, yaw: 35, pitch: 20 },
     point: 'A closed box whose faces all emit E = 1 and reflect ρ: no light escapes, so every patch ends at B = E/(1 − ρ) = 10. Move ρ towards 1 and the iterations grow like 1/(1 − ρ); at ρ = 1 there is no finite solution.',
   },
   {

@@ -136,7 +136,7 @@ export const mount: MountFn = (root, ctx) => {
       state = withPreset(DEFAULTS, p);
       build();
       void changed(true);
-    }, ['yaw', 'pitch', 'zoom']);
+    }, ['yaw', 'pitch', 'zoom', 'exposure']);
     box.append(presets.el);
     const controls = buildControls(box, state, {
       changed: (problem) => {
