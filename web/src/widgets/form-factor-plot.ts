@@ -23,6 +23,9 @@ export function errorPlot(kit: Kit): (resolution: number, samples: number) => vo
   let ring = { resolution: 0, samples: 0 };
   const redraw = (resolution: number, samples: number) => {
     ring = { resolution, samples };
+    // A measurement step may still arrive after the widget is gone (the print view destroys it
+    // once its first frame is captured): nothing to draw then.
+    if (kit.destroyed) return;
     const series = RUNS.filter((r) => curves[r.key]).map((r) => {
       const c = curves[r.key];
       // Points of zero error have no place on a log axis.

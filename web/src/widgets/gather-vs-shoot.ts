@@ -81,6 +81,7 @@ export const mount: MountFn = (root, ctx) => {
   kit.q('transport').replaceWith(stepper.el);
 
   function redrawPlot() {
+    if (kit.destroyed) return;
     presets.sync(state);
     const step = trace?.steps[state.step] ?? null;
     const { series, rules } = plotSeries(traces, trace, step, state.matrix);

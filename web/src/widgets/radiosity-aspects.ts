@@ -92,7 +92,8 @@ export const mount: MountFn = (root, ctx) => {
   }
 
   function redrawPlot() {
-    if (!curve) return;
+    // A measurement step may still arrive after the widget is gone: nothing to draw then.
+    if (!curve || kit.destroyed) return;
     const mark = curve.points.findIndex((p) => p.setting === state.rays);
     plot.set([{ label: 'stochastic radiosity', colour: '#c792ea', x: curve.points.map((p) => p.seconds * 1e3), y: curve.points.map((p) => p.error), points: true, mark: mark < 0 ? undefined : mark }]);
     const order = curve.order === null ? '' : `, error ∝ rays^${curve.order.toFixed(2)}`;
