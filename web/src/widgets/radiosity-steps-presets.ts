@@ -63,7 +63,7 @@ export const STEP_PRESETS: Preset<StepFields>[] = [
     text: 'the first shot: the light',
     slides: [89],
     state: { method: 'progressive', step: 1 },
-    point: 'The first shooter is the patch with the largest Ai ΔBi, the light; its Fij come from one hemicube-like row, and the receivers get ρj ΔBi Fij Ai / Aj.',
+    point: 'The first shooter is the patch with the largest Ai ΔBi, the light; it needs only its own row Fij, and each receiver j gets ρj ΔBi Fij Ai / Aj.',
   },
   {
     key: 'unshot',
@@ -77,6 +77,6 @@ export const STEP_PRESETS: Preset<StepFields>[] = [
     text: 'ten shots with the ambient term',
     slides: [91],
     state: { method: 'progressive', step: 10, ambient: true },
-    point: 'With the unshot light shown as an ambient term the picture is usable after a few shots; the plot shows shooting ahead early on.',
+    point: 'With the unshot light shown as an ambient term the picture is usable after a few shots, long before the error in the plot is small.',
   },
 ];
