@@ -77,6 +77,6 @@ export const STEP_PRESETS: Preset<StepFields>[] = [
     text: 'ten shots with the ambient term',
     slides: [91],
     state: { method: 'progressive', step: 10, ambient: true },
-    point: 'With the unshot light shown as an ambient term the picture is usable after a few shots, long before the error in the plot is small.',
+    point: 'With the unshot light shown as an ambient term the picture is usable after a few shots; the term changes the display only, the error in the plot stays the same.',
   },
 ];
