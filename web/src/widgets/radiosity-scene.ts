@@ -105,7 +105,8 @@ export const mount: MountFn = (root, ctx) => {
     if (st.show !== 'reflectance') root.dataset.max = JSON.stringify(st.max);
     root.dataset.cache = JSON.stringify(r.stats.cache);
     root.dataset.shown = st.show;
-    kit.frame(ms, snapshot());
+    // The reflectances only hold the place while the first solve runs: not yet a frame.
+    if (st.show !== 'reflectance') kit.frame(ms, snapshot());
   }
 
   /** Renders the new state, solving first when what is solved changed. */
@@ -135,7 +136,7 @@ export const mount: MountFn = (root, ctx) => {
       state = withPreset(DEFAULTS, p);
       build();
       void changed(true);
-    }, ['yaw', 'pitch', 'zoom']);
+    }, ['yaw', 'pitch', 'zoom', 'exposure']);
     box.append(presets.el);
     const controls = buildControls(box, state, {
       changed: (problem) => {
