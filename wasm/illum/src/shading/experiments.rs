@@ -53,11 +53,13 @@ pub fn fresnel_experiment(medium: Medium) -> Experiment {
     }
 }
 
-/// The Fresnel experiments: glass (a dielectric) and gold (a conductor).
+/// The Fresnel experiments, glass (a dielectric) and gold (a conductor), and the area light's
+/// soft shadow sampled at random and stratified.
 pub fn experiments() -> Vec<Experiment> {
     [Medium::Glass, Medium::Gold]
         .into_iter()
         .map(fresnel_experiment)
+        .chain(super::soft_shadow::experiments())
         .collect()
 }
 
@@ -68,7 +70,7 @@ mod tests {
 
     #[test]
     fn schlick_is_the_cheap_approximation() {
-        for e in experiments() {
+        for e in [Medium::Glass, Medium::Gold].map(fresnel_experiment) {
             let c = run(&e, &InstantClock::new());
             let (schlick, exact) = (c.points[0], c.points[1]);
             // Exact in f32 is off only by rounding; Schlick by its approximation.

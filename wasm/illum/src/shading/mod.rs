@@ -11,6 +11,7 @@ pub mod lambert;
 pub mod material;
 pub mod model;
 pub mod real;
+pub mod soft_shadow;
 pub mod specular;
 
 pub use ambient::ambient;
