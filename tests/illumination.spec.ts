@@ -205,3 +205,24 @@ test('fresnel: Schlick against the exact equations, error and time measured by t
   await expect(root.locator('[data-role=cost] canvas').first()).toBeVisible();
   expect(problems.list).toEqual([]);
 });
+
+for (const [slide, widget] of [[9, 'diffuse-row'], [12, 'highlight'], [16, 'fresnel'], [18, 'specular-table'], [19, 'phong-blinn']] as const) {
+  test(`${widget}: the arrow keys on a focused sphere turn the light, not the slide`, async ({ page, problems }) => {
+    const root = await open(page, slide, widget);
+    const sphere = root.locator(widget === 'phong-blinn' ? 'canvas[data-role=difference]' : 'canvas[data-role=sphere]').last();
+    // The brightest sphere of a row (the first one of the diffuse row is black by design).
+    const picture = `[data-widget=${widget}] ${widget === 'phong-blinn' ? 'canvas[data-role=phong]' : 'canvas[data-role=sphere] >> nth=-1'}`;
+    const light0 = (await state(root)).lighting.direction as number[];
+    const before = await canvasHash(page, picture);
+    await sphere.focus();
+    await page.keyboard.press('Shift+ArrowRight');
+    await expect.poll(async () => (await state(root)).lighting.direction).not.toEqual(light0);
+    const l = (await state(root)).lighting.direction as number[];
+    // A turn about the vertical axis keeps y and the length of L.
+    expect(l[1]).toBeCloseTo(light0[1] / Math.hypot(...light0), 5);
+    expect(Math.hypot(...l)).toBeCloseTo(1, 5);
+    await expect.poll(() => canvasHash(page, picture)).not.toBe(before);
+    await expect(page.locator('#app')).toHaveAttribute('data-slide', String(slide));
+    expect(problems.list).toEqual([]);
+  });
+}

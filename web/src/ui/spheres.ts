@@ -46,20 +46,57 @@ export function showSpheres(box: HTMLElement, images: Image[], stats: BallStats[
   });
 }
 
+/** The light a sphere widget moves: read it, or set a new one (and render). */
+export interface LightHandle {
+  get(): Direction;
+  set(l: Direction): void;
+}
+
 /** Dragging on any of `canvases` (sphere images `side` × `side`) asks the core for the light
- * aimed at the pointer; `onLight` gets each answer. Returns the detacher. */
-export function dragSphereLight(kit: Kit, canvases: HTMLCanvasElement[], side: number, aim: Aim, onLight: (l: Direction) => void, onEnd: () => void = () => {}): () => void {
+ * aimed at the pointer and hands each answer to `light.set`. The keyboard's way: a focused
+ * sphere's arrow keys turn L by 5° (15° with shift) about the view's vertical or horizontal axis
+ * (x right, y up, z towards the viewer). Returns the detacher. */
+export function dragSphereLight(kit: Kit, canvases: HTMLCanvasElement[], side: number, aim: Aim, light: LightHandle, onEnd: () => void = () => {}): () => void {
   const channel = `${kit.root.dataset.widget}:light`;
-  const offs = canvases.map((c) =>
-    onDrag(
+  const keys = (ev: KeyboardEvent) => {
+    if (ev.altKey || ev.ctrlKey || ev.metaKey) return;
+    const l = turned(light.get(), ev.key, ev.shiftKey ? 15 : 5);
+    if (!l) return;
+    ev.preventDefault();
+    ev.stopPropagation();
+    light.set(l);
+    onEnd();
+  };
+  const offs = canvases.map((c) => {
+    c.tabIndex = 0;
+    c.setAttribute('aria-label', `${c.getAttribute('aria-label') ?? 'sphere'}; drag to move the light, or focus and turn it with the arrow keys (shift: larger steps)`);
+    c.addEventListener('keydown', keys);
+    const off = onDrag(
       c,
       async (ev) => {
         const { fx, fy } = localFraction(c, ev);
         const a = await kit.call(kit.ctx.engine.trace<LightAnswer>(channel, 'sphere-light', { width: side, height: side, x: fx * side, y: fy * side, aim }));
-        if (a?.light) onLight(a.light);
+        if (a?.light) light.set(a.light);
       },
       onEnd,
-    ),
-  );
+    );
+    return () => {
+      off();
+      c.removeEventListener('keydown', keys);
+    };
+  });
   return () => offs.forEach((off) => off());
+}
+
+/** `l` turned by `deg` for an arrow key (left/right about the vertical axis, up/down about the
+ * horizontal one), normalised; `null` for any other key. */
+function turned([x, y, z]: Direction, key: string, deg: number): Direction | null {
+  const turn: Record<string, [number, number]> = { ArrowLeft: [0, -1], ArrowRight: [0, 1], ArrowUp: [1, 1], ArrowDown: [1, -1] };
+  const t = turn[key];
+  if (!t) return null;
+  const a = (deg * t[1] * Math.PI) / 180;
+  const c = Math.cos(a), s = Math.sin(a);
+  const l: Direction = t[0] === 0 ? [x * c + z * s, y, z * c - x * s] : [x, y * c + z * s, z * c - y * s];
+  const n = Math.hypot(...l) || 1;
+  return l.map((v) => Number((v / n).toFixed(6))) as Direction;
 }

@@ -39,9 +39,12 @@ export const mount: MountFn = (root, ctx) => {
 
   function build() {
     const canvases = sphereFigures(row, state.kd.length, state.kd.length, SIDE, (k) => `k_d = ${state.kd[k]}`);
-    detach = dragSphereLight(kit, canvases, SIDE, 'brightest', (l) => {
-      state.lighting.direction = l;
-      void loop.changed();
+    detach = dragSphereLight(kit, canvases, SIDE, 'brightest', {
+      get: () => state.lighting.direction,
+      set: (l) => {
+        state.lighting.direction = l;
+        void loop.changed();
+      },
     });
     const controls = kit.q('controls');
     for (const [key, label] of [['ia', 'I<sub>a</sub>'], ['il', 'I<sub>l</sub>']] as const) {

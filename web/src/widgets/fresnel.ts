@@ -87,9 +87,12 @@ export const mount: MountFn = (root, ctx) => {
   function build() {
     const canvases = sphereFigures(pair, 2, 2, SIDE, (k) => (k ? 'constant k_s' : 'W(θ)'));
     kit.onDestroy(
-      dragSphereLight(kit, canvases, SIDE, 'highlight', (l) => {
-        state.lighting.direction = l;
-        void loop.changed();
+      dragSphereLight(kit, canvases, SIDE, 'highlight', {
+        get: () => state.lighting.direction,
+        set: (l) => {
+          state.lighting.direction = l;
+          void loop.changed();
+        },
       }),
     );
     const media = catalog.options(ENTRY, 'medium').map((m) => ({ value: m, text: m }));

@@ -61,9 +61,12 @@ export const mount: MountFn = (root, ctx) => {
   function build() {
     const canvases = sphereFigures(pair, 2, 2, SIDE, (k) => (k ? 'shiny sphere' : 'dull sphere'));
     kit.onDestroy(
-      dragSphereLight(kit, canvases, SIDE, 'highlight', (l) => {
-        state.lighting.direction = l;
-        changed(false);
+      dragSphereLight(kit, canvases, SIDE, 'highlight', {
+        get: () => state.lighting.direction,
+        set: (l) => {
+          state.lighting.direction = l;
+          changed(false);
+        },
       }),
     );
     const controls = kit.q('controls');

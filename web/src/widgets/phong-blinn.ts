@@ -106,9 +106,12 @@ export const mount: MountFn = (root, ctx) => {
     );
   }
   kit.onDestroy(
-    dragSphereLight(kit, [kit.q<HTMLCanvasElement>('difference')], SIDE, 'highlight', (l) => {
-      state.lighting.direction = l;
-      changed();
+    dragSphereLight(kit, [kit.q<HTMLCanvasElement>('difference')], SIDE, 'highlight', {
+      get: () => state.lighting.direction,
+      set: (l) => {
+        state.lighting.direction = l;
+        changed();
+      },
     }),
   );
 

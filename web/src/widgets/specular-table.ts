@@ -42,9 +42,12 @@ export const mount: MountFn = (root, ctx) => {
   function build() {
     const cols = state.ns.length;
     const canvases = sphereFigures(table, state.ks.length * cols, cols, SIDE, (k) => `k_s ${state.ks[Math.floor(k / cols)]}, n_s ${state.ns[k % cols]}`);
-    detach = dragSphereLight(kit, canvases, SIDE, 'highlight', (l) => {
-      state.lighting.direction = l;
-      void loop.changed();
+    detach = dragSphereLight(kit, canvases, SIDE, 'highlight', {
+      get: () => state.lighting.direction,
+      set: (l) => {
+        state.lighting.direction = l;
+        void loop.changed();
+      },
     });
     const controls = kit.q('controls');
     const models = catalog.options(ENTRY, 'model').map((m) => ({ value: m, text: m === 'phong' ? 'Phong (V·R)ⁿ (the slide)' : 'Blinn (N·H)ⁿ' }));
