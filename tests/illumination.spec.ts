@@ -206,18 +206,29 @@ test('fresnel: Schlick against the exact equations, error and time measured by t
   expect(problems.list).toEqual([]);
 });
 
-for (const [slide, widget] of [[9, 'diffuse-row'], [12, 'highlight'], [16, 'fresnel'], [18, 'specular-table'], [19, 'phong-blinn']] as const) {
-  test(`${widget}: the arrow keys on a focused sphere turn the light, not the slide`, async ({ page, problems }) => {
+const keyed: [number, string, string, string, (s: any) => number[]][] = [
+  // slide, widget, the canvas to focus, the picture that changes, the light in the state
+  [0, 'illumination-teapot', 'canvas[data-role=image]', 'canvas[data-role=image]', (s) => s.scene.illumination.lights[0].direction],
+  [9, 'diffuse-row', 'canvas[data-role=sphere] >> nth=-1', 'canvas[data-role=sphere] >> nth=-1', (s) => s.lighting.direction],
+  [12, 'highlight', 'canvas[data-role=sphere] >> nth=-1', 'canvas[data-role=sphere] >> nth=-1', (s) => s.lighting.direction],
+  [16, 'fresnel', 'canvas[data-role=sphere] >> nth=-1', 'canvas[data-role=sphere] >> nth=-1', (s) => s.lighting.direction],
+  [18, 'specular-table', 'canvas[data-role=sphere] >> nth=-1', 'canvas[data-role=sphere] >> nth=-1', (s) => s.lighting.direction],
+  [19, 'phong-blinn', 'canvas[data-role=difference]', 'canvas[data-role=phong]', (s) => s.lighting.direction],
+  [20, 'build-up', 'canvas[data-index="2"]', 'canvas[data-index="2"]', (s) => s.key],
+];
+
+for (const [slide, widget, focus, shown, lightOf] of keyed) {
+  test(`${widget}: the arrow keys on a focused picture turn the light, not the slide`, async ({ page, problems }) => {
     const root = await open(page, slide, widget);
-    const sphere = root.locator(widget === 'phong-blinn' ? 'canvas[data-role=difference]' : 'canvas[data-role=sphere]').last();
+    const sphere = root.locator(focus);
     // The brightest sphere of a row (the first one of the diffuse row is black by design).
-    const picture = `[data-widget=${widget}] ${widget === 'phong-blinn' ? 'canvas[data-role=phong]' : 'canvas[data-role=sphere] >> nth=-1'}`;
-    const light0 = (await state(root)).lighting.direction as number[];
+    const picture = `[data-widget=${widget}] ${shown}`;
+    const light0 = lightOf(await state(root));
     const before = await canvasHash(page, picture);
     await sphere.focus();
     await page.keyboard.press('Shift+ArrowRight');
-    await expect.poll(async () => (await state(root)).lighting.direction).not.toEqual(light0);
-    const l = (await state(root)).lighting.direction as number[];
+    await expect.poll(async () => lightOf(await state(root))).not.toEqual(light0);
+    const l = lightOf(await state(root));
     // A turn about the vertical axis keeps y and the length of L.
     expect(l[1]).toBeCloseTo(light0[1] / Math.hypot(...light0), 5);
     expect(Math.hypot(...l)).toBeCloseTo(1, 5);

@@ -53,11 +53,32 @@ export interface LightHandle {
 }
 
 /** Dragging on any of `canvases` (sphere images `side` × `side`) asks the core for the light
- * aimed at the pointer and hands each answer to `light.set`. The keyboard's way: a focused
- * sphere's arrow keys turn L by 5° (15° with shift) about the view's vertical or horizontal axis
- * (x right, y up, z towards the viewer). Returns the detacher. */
+ * aimed at the pointer and hands each answer to `light.set`; the arrow keys turn it too
+ * ([`keyTurnLight`]). Returns the detacher. */
 export function dragSphereLight(kit: Kit, canvases: HTMLCanvasElement[], side: number, aim: Aim, light: LightHandle, onEnd: () => void = () => {}): () => void {
   const channel = `${kit.root.dataset.widget}:light`;
+  const offs = canvases.map((c) =>
+    onDrag(
+      c,
+      async (ev) => {
+        const { fx, fy } = localFraction(c, ev);
+        const a = await kit.call(kit.ctx.engine.trace<LightAnswer>(channel, 'sphere-light', { width: side, height: side, x: fx * side, y: fy * side, aim }));
+        if (a?.light) light.set(a.light);
+      },
+      onEnd,
+    ),
+  );
+  const keys = keyTurnLight(canvases, light, onEnd);
+  return () => {
+    offs.forEach((off) => off());
+    keys();
+  };
+}
+
+/** The keyboard's way to move a light: a focused canvas's arrow keys turn L by 5° (15° with
+ * shift) about the y axis (left, right) or the x axis (up, down); for the sphere scenes these
+ * are the view's vertical and horizontal axes. Returns the detacher. */
+export function keyTurnLight(canvases: HTMLCanvasElement[], light: LightHandle, onEnd: () => void = () => {}): () => void {
   const keys = (ev: KeyboardEvent) => {
     if (ev.altKey || ev.ctrlKey || ev.metaKey) return;
     const l = turned(light.get(), ev.key, ev.shiftKey ? 15 : 5);
@@ -67,25 +88,12 @@ export function dragSphereLight(kit: Kit, canvases: HTMLCanvasElement[], side: n
     light.set(l);
     onEnd();
   };
-  const offs = canvases.map((c) => {
+  for (const c of canvases) {
     c.tabIndex = 0;
-    c.setAttribute('aria-label', `${c.getAttribute('aria-label') ?? 'sphere'}; drag to move the light, or focus and turn it with the arrow keys (shift: larger steps)`);
+    c.setAttribute('aria-label', `${c.getAttribute('aria-label') ?? 'image'}; focus and turn the light with the arrow keys (shift: larger steps)`);
     c.addEventListener('keydown', keys);
-    const off = onDrag(
-      c,
-      async (ev) => {
-        const { fx, fy } = localFraction(c, ev);
-        const a = await kit.call(kit.ctx.engine.trace<LightAnswer>(channel, 'sphere-light', { width: side, height: side, x: fx * side, y: fy * side, aim }));
-        if (a?.light) light.set(a.light);
-      },
-      onEnd,
-    );
-    return () => {
-      off();
-      c.removeEventListener('keydown', keys);
-    };
-  });
-  return () => offs.forEach((off) => off());
+  }
+  return () => canvases.forEach((c) => c.removeEventListener('keydown', keys));
 }
 
 /** `l` turned by `deg` for an arrow key (left/right about the vertical axis, up/down about the

@@ -11,6 +11,7 @@ import { putImage } from '../ui/canvas';
 import { Kit } from '../ui/kit';
 import { startFromLink, type CoreParams, type LinkState } from '../ui/link-state';
 import { dragHighlight, type Direction } from '../ui/polygon';
+import { keyTurnLight } from '../ui/spheres';
 import type { MountFn } from '../ui/registry';
 import { clippedNote, toneToggle } from '../ui/tone';
 import { frames, skippedText, timing, toggleButtons } from './illumination-common';
@@ -103,6 +104,15 @@ export const mount: MountFn = (root, ctx) => {
     dragHighlight(kit, canvases, () => paramsOf({ ...state, lights: state.lights.map(() => true) }).scene, SIDE, (l) => {
       state.key = l;
       void loop.changed();
+    }),
+  );
+  kit.onDestroy(
+    keyTurnLight(canvases, {
+      get: () => state.key,
+      set: (l) => {
+        state.key = l;
+        void loop.changed();
+      },
     }),
   );
 

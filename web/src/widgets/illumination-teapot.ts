@@ -10,6 +10,7 @@ import { putImage } from '../ui/canvas';
 import { select } from '../ui/controls';
 import { Kit } from '../ui/kit';
 import { dragHighlight, type Direction } from '../ui/polygon';
+import { keyTurnLight } from '../ui/spheres';
 import type { MountFn } from '../ui/registry';
 import { clippedNote, toneToggle } from '../ui/tone';
 import { frames, skippedText, startWith, timing, toggleButtons } from './illumination-common';
@@ -24,6 +25,12 @@ const TERMS = [
   { key: 'specular', text: '+ specular k<sub>s</sub>(N·H)<sup>n</sup>' },
 ] as const;
 const SIDE = 384;
+
+/** The key light's direction (the first light, when it is directional). */
+function keyLight(scene: PolygonScene): Direction {
+  const l = scene.illumination.lights[0];
+  return l?.type === 'directional' ? [...l.direction] : [0, 0, 1];
+}
 
 /** The scene with the key light (the first) turned towards `light`. */
 export function withKeyLight(scene: PolygonScene, light: Direction): PolygonScene {
@@ -83,12 +90,12 @@ export const mount: MountFn = (root, ctx) => {
     );
   }
 
-  kit.onDestroy(
-    dragHighlight(kit, [canvas], () => state.scene, SIDE, (light) => {
-      state.scene = withKeyLight(state.scene, light);
-      void loop.changed();
-    }),
-  );
+  const setKey = (light: Direction) => {
+    state.scene = withKeyLight(state.scene, light);
+    void loop.changed();
+  };
+  kit.onDestroy(dragHighlight(kit, [canvas], () => state.scene, SIDE, setKey));
+  kit.onDestroy(keyTurnLight([canvas], { get: () => keyLight(state.scene), set: setKey }));
 
   startWith<TeapotTerms>(kit, ENTRY.name, [], (params) => {
     state = params;
