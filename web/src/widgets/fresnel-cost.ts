@@ -45,7 +45,8 @@ export function fresnelCost(kit: Kit, box: HTMLElement, caption: HTMLElement): v
 
   kit.later(async () => {
     for (const e of EXPERIMENTS) {
-      const c = await kit.call(kit.ctx.engine.experiment(`fresnel:${e.name}`, e.name, {}));
+      const channel = `fresnel:${e.name}`;
+      const c = await kit.call(kit.ctx.engine.experiment(channel, e.name, {}, (partial) => kit.progress(partial.points.length, e.settings.length, channel)));
       if (!c || kit.destroyed) return;
       curves.push(c);
       draw();

@@ -31,7 +31,7 @@ export function frames(
       if (report) kit.report(shown);
       const t0 = performance.now();
       const [w, h] = size();
-      const r = await kit.call(kit.ctx.engine.render(channel, scene, structuredClone(params()), w, h, { onProgress: (d, t) => kit.progress(d, t) }));
+      const r = await kit.call(kit.ctx.engine.render(channel, scene, structuredClone(params()), w, h, { onProgress: (d, t) => kit.progress(d, t, channel) }));
       if (!r) return;
       const ms = performance.now() - t0;
       show(r, ms);
