@@ -5,7 +5,7 @@
 
 use illum::catalog::{self, catalog};
 use illum::raster::{gouraud, phong, profile};
-use illum::{image, light, measure, raster, scene, shading, spec};
+use illum::{image, light, measure, raster, scene, shading, spec, texture};
 use std::path::PathBuf;
 use ts_rs::{Config, TS};
 
@@ -45,6 +45,23 @@ fn typescript() -> String {
         catalog::GouraudRequest, catalog::NormalsRequest, catalog::ProfileRequest,
         catalog::LambertLight, catalog::HighlightLight, catalog::LightAnswer,
         catalog::TessellationRequest, catalog::MeshData,
+        // Surface detail: the mapping scenes' parameters and what the bump slides read back.
+        scene::mapping::MappingObject, scene::mapping::Orbit, scene::mapping::LightAngles,
+        scene::detail::ImageSource, scene::detail::TextureSpec, scene::detail::SolidSpec,
+        scene::detail::BumpSpec, scene::detail::BumpRepairs, scene::detail::EnvironmentSource,
+        scene::detail::MapKind, scene::detail::EnvironmentSpec, scene::detail::Layer,
+        scene::detail::DisplacementSpec, scene::detail::SceneMaterial,
+        texture::TextureSurface, texture::Wrap, texture::solid::Solid, texture::solid::Wood,
+        texture::solid::Marble, texture::solid::Foam, texture::environment::Sky,
+        texture::environment::Room, texture::Method,
+        texture::bump::Differences, texture::bump::Scheme, texture::bump::BumpStep,
+        texture::bump_fd::WaveField,
+        raster::Interpolation, raster::DetailWork,
+        catalog::MappingScene, catalog::TexturedWork, catalog::MappingStats,
+        catalog::BumpProbe, catalog::BumpAnswer, catalog::BumpSphere,
+        catalog::DisplacementCompare, catalog::DisplacementStats, catalog::SideStats,
+        catalog::BumpRepresentation, catalog::RepresentationProbe,
+        catalog::RepresentationAnswer, catalog::RepresentationStats,
     ];
     let mut out = String::from(
         "// Generated from the Rust types of the core by `cargo test -p illum --test generated`\n\

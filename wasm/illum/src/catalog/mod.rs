@@ -7,6 +7,7 @@
 //! Requests run in a [`Session`], which keeps what is expensive to build (meshes, experiment
 //! references) between requests, so dragging a light does not rebuild the teapot.
 
+mod detail;
 mod mapping;
 mod mapping_chain;
 mod mapping_figures;
@@ -16,6 +17,9 @@ mod scenes;
 mod session;
 mod traces;
 
+pub use detail::{
+    BumpRepresentation, RepresentationAnswer, RepresentationProbe, RepresentationStats,
+};
 pub use mapping::{
     BumpBackSide, BumpCoin, BumpGrazing, BumpGrid, BumpShadows, BumpSilhouette, BumpSphere,
     BumpStrawberry, Envmap, MappingScene, MappingStats, MultiAnnotations, MultiBump,
@@ -234,8 +238,10 @@ pub fn catalog() -> &'static Catalog {
     CATALOG.get_or_init(|| {
         let mut scenes = scenes::all();
         scenes.extend(mapping::scenes());
+        scenes.extend(detail::scenes());
         let mut traces = traces::all();
         traces.extend(mapping::traces());
+        traces.extend(detail::traces());
         Catalog {
             scenes,
             traces,

@@ -79,6 +79,17 @@ impl BumpMap {
 
     /// [`BumpMap::gradient`] with its terms.
     pub fn differences(&self, uv: Vec2) -> Differences {
+        self.differences_by(uv, Scheme::Central)
+    }
+
+    /// The finite differences of `scheme` one texel apart. [`Scheme::Forward`] is the slide's
+    /// `b_u ≈ (b(u + Δu, v) − b(u, v)) / Δu` (then `b_u_minus` is `b(u)` itself); at a
+    /// clamped edge the sample that would leave the map is replaced by the point itself, so a
+    /// forward difference turns backward there and a central one one-sided.
+    pub fn differences_by(&self, uv: Vec2, scheme: Scheme) -> Differences {
+        if scheme == Scheme::Forward {
+            return self.forward_differences(uv);
+        }
         let du = 1.0 / self.texture.width() as f32;
         let dv = 1.0 / self.texture.height() as f32;
         let clamp = self.wrap == Wrap::Clamp;
@@ -113,6 +124,45 @@ impl BumpMap {
             b_v,
         }
     }
+}
+
+impl BumpMap {
+    fn forward_differences(&self, uv: Vec2) -> Differences {
+        let clamp = self.wrap == Wrap::Clamp;
+        let b0 = self.height(uv);
+        let axis = |dir: Vec2, step: f32| {
+            let plus = uv + dir * step;
+            let leaves = clamp && !(0.0..=1.0).contains(&plus.dot(dir));
+            if !leaves {
+                return (self.height(plus), b0, step, (self.height(plus) - b0) / step);
+            }
+            let minus = uv - dir * step;
+            let bm = self.height(minus);
+            (b0, bm, step, (b0 - bm) / step)
+        };
+        let (bup, bum, su, b_u) = axis(Vec2::X, 1.0 / self.texture.width() as f32);
+        let (bvp, bvm, sv, b_v) = axis(Vec2::Y, 1.0 / self.texture.height() as f32);
+        Differences {
+            b_u_plus: bup,
+            b_u_minus: bum,
+            b_v_plus: bvp,
+            b_v_minus: bvm,
+            span_u: su,
+            span_v: sv,
+            b_u,
+            b_v,
+        }
+    }
+}
+
+/// How `b_u`, `b_v` are taken from the raster: the slide's forward difference, or the
+/// central one the renderer uses (second order: its error falls with the square of the step).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, serde::Deserialize, ts_rs::TS)]
+#[serde(rename_all = "snake_case")]
+pub enum Scheme {
+    Forward,
+    #[default]
+    Central,
 }
 
 /// `N' = N + b_v (P_u × n) + b_u (n × P_v)` with `N = P_u × P_v`, unnormalized (the slide's

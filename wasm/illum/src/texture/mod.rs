@@ -17,7 +17,8 @@
 //! - procedural and solid: [`noise`], [`solid`];
 //! - environment: [`environment`] (sphere, cube and latitude-longitude maps, sky and room),
 //!   [`prefilter`] (blurred levels against the lobe integral);
-//! - relief: [`bump`] (the slides' N' and the repairs of its problems), [`displacement`];
+//! - relief: [`bump`] (the slides' N' and the repairs of its problems), [`bump_fd`] (its finite
+//!   differences against exact derivatives), [`displacement`];
 //! - combinations: [`multitexture`];
 //! - plumbing: [`trace`] (step recorders), [`work`] (skipped work, counted).
 //!
@@ -31,6 +32,7 @@
 //! [`crate::geometry::Mesh`].
 
 pub mod bump;
+pub mod bump_fd;
 pub mod cylinder;
 pub mod decode;
 pub mod displacement;
@@ -79,6 +81,9 @@ pub fn experiments() -> Vec<Experiment> {
         filter::experiments(&filter::FilterExperimentParams::default()).unwrap_or_default();
     all.extend(prefilter::experiments());
     all.push(displacement::experiment());
+    for scheme in [bump::Scheme::Forward, bump::Scheme::Central] {
+        all.push(bump_fd::experiment(Default::default(), scheme));
+    }
     all
 }
 
@@ -93,6 +98,7 @@ pub fn experiment_names() -> Vec<&'static str> {
         "envmap-prefilter-box",
         "displacement-tessellation",
     ]);
+    names.extend(bump_fd::EXPERIMENT_NAMES);
     names
 }
 
@@ -101,6 +107,9 @@ pub fn experiment_by_name(name: &str, params_json: &str) -> Result<Experiment, E
     if let Some(method) = filter::parse_experiment_name(name) {
         let params = filter::FilterExperimentParams::from_json(params_json)?;
         return filter::experiment(&params, method, Default::default());
+    }
+    if let Some(scheme) = bump_fd::parse_experiment_name(name) {
+        return bump_fd::experiment_from_json(scheme, params_json);
     }
     let no_params = || -> Result<(), Error> {
         match serde_json::from_str::<serde_json::Value>(params_json) {

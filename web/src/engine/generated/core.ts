@@ -448,3 +448,296 @@ point: [number, number, number] | null, normal: [number, number, number] | null,
 export type TessellationRequest = { scene: PolygonScene, };
 
 export type MeshData = { positions: Array<number>, normals: Array<number>, indices: Array<number>, };
+
+export type MappingObject = "teapot" | "sphere" | "cylinder" | "cube" | "plane" | "cut_cube" | "cut_sphere";
+
+export type Orbit = { azimuth_deg: number, elevation_deg: number, 
+/**
+ * Distance over the object's framing distance.
+ */
+zoom: number, fov_deg: number, };
+
+export type LightAngles = { azimuth_deg: number, elevation_deg: number, };
+
+export type ImageSource = { "type": "checker", size: number, check: number, } | { "type": "bricks", size: number, } | { "type": "text", size: number, line_height: number, seed: number, } | { "type": "grid", size: number, cells: number, line: number, } | { "type": "dimples", size: number, cells: number, radius: number, seed: number, } | { "type": "coin", size: number, } | { "type": "spots", size: number, count: number, seed: number, } | { "type": "noise", size: number, scale: number, octaves: number, seed: number, } | { "type": "slice", solid: SolidSpec, size: number, } | { "type": "upload", data: string, };
+
+export type TextureSpec = { image: ImageSource, filter: Method, wrap: Wrap, m_t: TextureSurface, 
+/**
+ * The colours a procedural image's grey levels 0 and 1 become.
+ */
+colours: [Rgb, Rgb] | null, };
+
+export type SolidSpec = { pattern: Solid, seed: number, scale: number, tint: Rgb, };
+
+export type BumpSpec = { image: ImageSource, scale: number, wrap: Wrap, m_t: TextureSurface, repairs: BumpRepairs, };
+
+export type BumpRepairs = { parallax: boolean, face_viewer: boolean, bump_shadows: boolean, back_side: boolean, };
+
+export type EnvironmentSource = { "type": "sky" } & Sky | { "type": "room" } & Room | { "type": "upload", data: string, };
+
+export type MapKind = "cube" | "sphere" | "latlong";
+
+export type EnvironmentSpec = { source: EnvironmentSource, map: MapKind, 
+/**
+ * Face side of the cube map, height of a sphere or latitude-longitude map.
+ */
+size: number, blur: number, prefilter: number | null, area: boolean, };
+
+export type Layer = { "type": "dirt", image: ImageSource, amount: number, m_t: TextureSurface, } | { "type": "light_map", image: ImageSource, strength: number, m_t: TextureSurface, } | { "type": "annotation", image: ImageSource, ink: Rgb, m_t: TextureSurface, };
+
+export type DisplacementSpec = { image: ImageSource, scale: number, wrap: Wrap, m_t: TextureSurface, };
+
+export type SceneMaterial = { texture: TextureSpec | null, solid: SolidSpec | null, bump: BumpSpec | null, environment: EnvironmentSpec | null, layers: Array<Layer>, displacement: DisplacementSpec | null, ka: Rgb, kd: Rgb, ks: Rgb, ns: number, kr: Rgb, kt: Rgb, eta: number, 
+/**
+ * A medium whose Fresnel reflectance `W(θ)` replaces `k_s` (slide "Fresnel Specular
+ * Reflection Coefficient"); `none` keeps the constant `k_s`.
+ */
+fresnel: Medium, };
+
+export type TextureSurface = { a_u: number, b_u: number, c_u: number, a_v: number, b_v: number, c_v: number, };
+
+export type Wrap = "repeat" | "clamp";
+
+export type Solid = { "type": "wood" } & Wood | { "type": "marble" } & Marble | { "type": "foam" } & Foam;
+
+export type Wood = { 
+/**
+ * Rings per unit of radius, in (0, 1000].
+ */
+ring_frequency: number, 
+/**
+ * How far noise shifts the rings, in ring widths, [0, 10].
+ */
+turbulence: number, 
+/**
+ * Spatial frequency of the disturbing noise, (0, 1000].
+ */
+noise_scale: number, 
+/**
+ * Octaves of the disturbing noise, 0 ..= 8.
+ */
+octaves: number, 
+/**
+ * Exponent shaping a ring's light-to-dark profile, [0.1, 10].
+ */
+sharpness: number, light: number, dark: number, };
+
+export type Marble = { 
+/**
+ * Veins per unit along x (times 2π), (0, 1000].
+ */
+frequency: number, 
+/**
+ * Strength of the turbulence, [0, 100].
+ */
+amount: number, 
+/**
+ * Spatial frequency of the turbulence, (0, 1000].
+ */
+noise_scale: number, 
+/**
+ * Octaves of the turbulence, 1 ..= 8.
+ */
+octaves: number, light: number, dark: number, };
+
+export type Foam = { 
+/**
+ * Bubbles per unit, (0, 1000].
+ */
+scale: number, 
+/**
+ * Wall thickness in cell units, (0, 1].
+ */
+wall: number, light: number, dark: number, };
+
+export type Sky = { zenith: [number, number, number], horizon: [number, number, number], ground: [number, number, number], 
+/**
+ * Direction towards the sun (any non-zero length).
+ */
+sun_direction: [number, number, number], sun: [number, number, number], 
+/**
+ * The sun lobe's angular width (standard deviation) in degrees, [0.5, 45].
+ */
+sun_width_deg: number, };
+
+export type Room = { walls: [[number, number, number], [number, number, number], [number, number, number], [number, number, number]], floor: [[number, number, number], [number, number, number]], ceiling: [number, number, number], window: [number, number, number], 
+/**
+ * Floor checks per unit (the room spans [−1, 1]³).
+ */
+checks: number, };
+
+export type Method = "nearest" | "bilinear" | "mipmap" | "sat" | "reference";
+
+export type Differences = { 
+/**
+ * `b` at `u ± Δu` (or `u` itself where a one-sided difference is taken at a clamped edge).
+ */
+b_u_plus: number, b_u_minus: number, b_v_plus: number, b_v_minus: number, 
+/**
+ * The parameter distance between the two samples of each difference.
+ */
+span_u: number, span_v: number, b_u: number, b_v: number, };
+
+export type Scheme = "forward" | "central";
+
+export type BumpStep = { "kind": "surface", p_u: [number, number, number], p_v: [number, number, number], big_n: [number, number, number], n: [number, number, number], } | { "kind": "differences" } & Differences | { "kind": "terms", b_v_pu_x_n: [number, number, number], b_u_n_x_pv: [number, number, number], } | { "kind": "result", n_prime: [number, number, number], n_prime_unit: [number, number, number], };
+
+export type WaveField = { amplitude: number, cycles: number, };
+
+export type Interpolation = "perspective" | "affine";
+
+export type DetailWork = { texture_samples: number, texel_reads: number, table_reads: number, 
+/**
+ * Bilinear reads per mip level (a level never read was never needed).
+ */
+mip_level_reads: [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number], anisotropic_probes: number, 
+/**
+ * Second mip levels left out (magnification, coarsest level, exact match).
+ */
+second_levels_skipped: number, solid_evaluations: number, layer_lookups: number, bump_lookups: number, 
+/**
+ * Tangent frames `(P_u, P_v)` from the surface's closed form, and from the mesh's
+ * surface parameters (per triangle).
+ */
+tangents_analytic: number, tangents_from_uv: number, 
+/**
+ * Fragments whose bump normal was computed without a tangent frame (none could be had):
+ * the interpolated normal is used.
+ */
+tangents_missing: number, parallax_lookups: number, shadow_marches: number, environment_lookups: number, 
+/**
+ * Background pixels that show the environment along their view ray.
+ */
+background_lookups: number, };
+
+export type MappingScene = { object: MappingObject, 
+/**
+ * Absent: the object's own ([`MappingObject::default_tessellation`]).
+ */
+tessellation: number | null, orbit: Orbit, 
+/**
+ * Where the one directional light is.
+ */
+light: LightAngles, light_intensity: number, 
+/**
+ * The ambient intensity `I_a`.
+ */
+ambient: number, material: SceneMaterial, 
+/**
+ * Show the material's environment where no object is (the enclosing universe).
+ */
+background: boolean, interpolation: Interpolation, cull_back_faces: boolean, };
+
+export type TexturedWork = { triangles: number, 
+/**
+ * Zero-area triangles (in view space), skipped.
+ */
+degenerate: number, back_facing_culled: number, 
+/**
+ * Triangles entirely behind the near plane, skipped.
+ */
+behind_near: number, 
+/**
+ * Triangles cut by the near plane.
+ */
+near_clipped: number, 
+/**
+ * Pixel centres covered (before the depth test).
+ */
+fragments: number, depth_rejected: number, 
+/**
+ * Evaluations of the illumination model per polygon (flat), vertex (Gouraud) and pixel
+ * (Phong, exact).
+ */
+polygon_shadings: number, vertex_shadings: number, pixel_shadings: number, texture_samples: number, texel_reads: number, table_reads: number, 
+/**
+ * Bilinear reads per mip level (a level never read was never needed).
+ */
+mip_level_reads: [number, number, number, number, number, number, number, number, number, number, number, number, number, number, number, number], anisotropic_probes: number, 
+/**
+ * Second mip levels left out (magnification, coarsest level, exact match).
+ */
+second_levels_skipped: number, solid_evaluations: number, layer_lookups: number, bump_lookups: number, 
+/**
+ * Tangent frames `(P_u, P_v)` from the surface's closed form, and from the mesh's
+ * surface parameters (per triangle).
+ */
+tangents_analytic: number, tangents_from_uv: number, 
+/**
+ * Fragments whose bump normal was computed without a tangent frame (none could be had):
+ * the interpolated normal is used.
+ */
+tangents_missing: number, parallax_lookups: number, shadow_marches: number, environment_lookups: number, 
+/**
+ * Background pixels that show the environment along their view ray.
+ */
+background_lookups: number, };
+
+export type MappingStats = { triangles: number, work: TexturedWork, skipped: Array<Skipped>, };
+
+export type BumpProbe = { scene: BumpSphere, width: number, height: number, x: number, y: number, };
+
+export type BumpAnswer = { hit: boolean, point: [number, number, number] | null, 
+/**
+ * Texture space `(s, t)` the bump map was read at, and the surface's `(u, v)`.
+ */
+st: [number, number] | null, uv: [number, number] | null, 
+/**
+ * The slide's steps: P_u, P_v, N, n; the map's finite differences (in texture space);
+ * the two terms; N' and its unit vector. `b_u`, `b_v` in the terms are per unit of the
+ * surface's (u, v), through `M_T⁻¹` (the chain rule).
+ */
+steps: Array<BumpStep>, b_u: number | null, b_v: number | null, 
+/**
+ * The angle between n and N' in degrees.
+ */
+tilt_deg: number | null, };
+
+export type BumpSphere = MappingScene;
+
+export type DisplacementCompare = { slices: number, light: LightAngles, };
+
+export type DisplacementStats = { bump: SideStats, displaced: SideStats, 
+/**
+ * Pixels covered by one of the two outlines only.
+ */
+outline_pixels: number, 
+/**
+ * RMSE of the displaced mesh's outline against the exact displaced outline (720
+ * directions), and of the bump-mapped sphere's (its circle: `A/√2`).
+ */
+outline_rmse: number, bump_outline_rmse: number, };
+
+export type SideStats = { triangles: number, vertices: number, ms: number, work: TexturedWork, };
+
+export type BumpRepresentation = { field: WaveField, 
+/**
+ * Texels per side `N`; the step of the differences is one texel, `Δu = 1/N`.
+ */
+texels: number, scheme: Scheme, };
+
+export type RepresentationProbe = { scene: BumpRepresentation, width: number, height: number, x: number, y: number, };
+
+export type RepresentationAnswer = { inside: boolean, texel: [number, number] | null, uv: [number, number] | null, b: number | null, differences: Differences | null, 
+/**
+ * The exact `(∂b/∂u, ∂b/∂v)` at the texel's centre.
+ */
+exact: [number, number] | null, normal: [number, number, number] | null, exact_normal: [number, number, number] | null, normal_error_deg: number | null, };
+
+export type RepresentationStats = { texels: number, 
+/**
+ * `Δu = 1/N`.
+ */
+step: number, 
+/**
+ * RMSE and largest error of `b_u` and `b_v` together, over every texel centre.
+ */
+rms_error: number, max_error: number, 
+/**
+ * The largest exact slope, `2πk·A` (what the error compares with).
+ */
+max_slope: number, 
+/**
+ * The largest angle between the normal from the differences and the exact one, degrees.
+ */
+max_normal_error_deg: number, };
