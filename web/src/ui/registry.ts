@@ -29,4 +29,18 @@ export const registry: Record<string, () => Promise<{ mount: MountFn }>> = {
   'phong-normals': () => import('../widgets/phong-normals'),
   'gouraud-stepper': () => import('../widgets/gouraud-stepper'),
   'mach-bands': () => import('../widgets/mach-bands'),
+  // Surface detail: bump mapping, its problems, displacement, multitexturing (one module each,
+  // configured per slide).
+  'bump-principle': () => import('../widgets/bump-surface').then((m) => ({ mount: m.principle })),
+  'bump-examples': () => import('../widgets/bump-surface').then((m) => ({ mount: m.examples })),
+  'bump-calculation': () => import('../widgets/bump-surface'),
+  'bump-representation': () => import('../widgets/bump-representation'),
+  'bump-problems': () => import('../widgets/bump-problem'),
+  'bump-grazing': () => import('../widgets/bump-problem').then((m) => ({ mount: m.grazing })),
+  'bump-silhouette': () => import('../widgets/bump-problem').then((m) => ({ mount: m.silhouette })),
+  'bump-shadows': () => import('../widgets/bump-problem').then((m) => ({ mount: m.shadows })),
+  'bump-back-side': () => import('../widgets/bump-problem').then((m) => ({ mount: m.backSide })),
+  'displacement-mapping': () => import('../widgets/displacement-mapping'),
+  'multitexturing': () => import('../widgets/multitexturing'),
+  'multitexture-bump-env': () => import('../widgets/multitexturing').then((m) => ({ mount: m.bumpEnvTexture })),
 };
