@@ -239,3 +239,21 @@ test('bump widgets: dragging moves the light and changes the picture', async ({ 
   await expect.poll(() => canvasHash(page, img)).not.toBe(before);
   expect(problems.list).toEqual([]);
 });
+
+test('bump problems list: a deep link picks the problem and its repair; a bad one falls back with a message', async ({ page, problems }) => {
+  const link = { problem: 'silhouette', repaired: true };
+  await page.goto(`./#/123?bump-problems=${encodeURIComponent(JSON.stringify(link))}`);
+  let root = await ready(page, 'bump-problems');
+  expect(await state(root)).toMatchObject(link);
+  await expect(root).toHaveAttribute('data-shown', 'silhouette:true');
+  await expect(root.locator('select[data-param=problem]')).toHaveValue('silhouette');
+  await expect(root.locator('input[data-param=repaired]')).toBeChecked();
+  await page.goto(`./#/125?bump-problems=${encodeURIComponent(JSON.stringify({ problem: 'nope', view_elevation_deg: 500 }))}`);
+  root = await ready(page, 'bump-problems');
+  await expect(root.locator('[data-role=notice]')).toContainText('problem');
+  await expect(root.locator('[data-role=notice]')).toContainText('view_elevation_deg');
+  expect((await state(root)).problem).toBe('grazing');
+  await root.locator('select[data-param=problem]').selectOption('back-side');
+  await expect(root).toHaveAttribute('data-shown', 'back-side:false');
+  expect(problems.list).toEqual([]);
+});

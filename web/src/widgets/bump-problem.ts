@@ -14,10 +14,11 @@ import './detail.css';
 
 export type Problem = 'grazing' | 'silhouette' | 'shadows' | 'back-side';
 
-const PROBLEMS: Record<Problem, { scene: string; title: string; repair: string }> = {
+const PROBLEMS: Record<Problem, { scene: string; title: string; repair: string; light?: LightAngles }> = {
   grazing: { scene: 'bump-grazing', title: 'grazing angles', repair: 'parallax: read the map where the view ray meets the bumps' },
   silhouette: { scene: 'bump-silhouette', title: 'wrong silhouette', repair: 'displacement mapping: move the vertices instead' },
-  shadows: { scene: 'bump-shadows', title: 'missing bump shadows', repair: 'bump shadows: march the height field towards the light' },
+  // The preset's light (10° up) shadows whole cells; a little higher the shadows stay short.
+  shadows: { scene: 'bump-shadows', title: 'missing bump shadows', repair: 'bump shadows: march the height field towards the light', light: { azimuth_deg: -90, elevation_deg: 25 } },
   'back-side': { scene: 'bump-back-side', title: 'light on the back side', repair: "no light where the geometric normal faces away (n·L ≤ 0)" },
 };
 const NAMES = Object.keys(PROBLEMS) as Problem[];
@@ -74,7 +75,8 @@ export function bumpProblem(fixed: Problem | null): MountFn {
     const id = root.dataset.widget ?? root.dataset.widgetPending ?? 'bump-problem';
     const first: Problem = fixed ?? 'grazing';
     let base: MappingScene = catalog.defaults(catalog.scene(PROBLEMS[first].scene));
-    let state: State = { problem: first, repaired: false, light: base.light, view_elevation_deg: base.orbit.elevation_deg };
+    const lightOf = (p: Problem) => PROBLEMS[p].light ?? base.light;
+    let state: State = { problem: first, repaired: false, light: lightOf(first), view_elevation_deg: base.orbit.elevation_deg };
     let repairToggle: ReturnType<typeof toggle> | null = null;
     let elevation: ReturnType<typeof slider> | null = null;
     const elevationRange = { min: 2, max: 80 };
@@ -106,7 +108,7 @@ export function bumpProblem(fixed: Problem | null): MountFn {
           select('problem', 'problem', NAMES.map((p) => ({ value: p, text: PROBLEMS[p].title })), state.problem, (v) => {
             state.problem = v as Problem;
             base = catalog.defaults(catalog.scene(PROBLEMS[state.problem].scene));
-            state.light = base.light;
+            state.light = lightOf(state.problem);
             void frame();
           }),
         );
@@ -142,7 +144,7 @@ export function bumpProblem(fixed: Problem | null): MountFn {
       base = catalog.defaults(catalog.scene(PROBLEMS[state.problem].scene));
       const restored = await kit.restore<MappingScene>(PROBLEMS[state.problem].scene, ['problem', 'repaired', 'view_elevation_deg']);
       if (kit.destroyed) return;
-      state.light = raw.light === undefined ? base.light : restored.params.light;
+      state.light = raw.light === undefined ? lightOf(state.problem) : restored.params.light;
       state.view_elevation_deg = base.orbit.elevation_deg;
       if (typeof restored.own.repaired === 'boolean') state.repaired = restored.own.repaired;
       const e = restored.own.view_elevation_deg;

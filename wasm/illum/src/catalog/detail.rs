@@ -162,7 +162,10 @@ fn representation(
     for y in 0..h {
         for x in 0..w {
             let t = texel_at(x, y);
-            let b = map.height(t.uv) as f64;
+            // The height as the renderer reads it (bilinear between the texel centres); the
+            // normal map and the error are per texel, as the differences are.
+            let uv = Vec2::new((x as f32 + 0.5) / w as f32, (y as f32 + 0.5) / h as f32);
+            let b = map.height(uv) as f64;
             height.set_grey(
                 x,
                 y,
