@@ -257,3 +257,16 @@ test('bump problems list: a deep link picks the problem and its repair; a bad on
   await expect(root).toHaveAttribute('data-shown', 'back-side:false');
   expect(problems.list).toEqual([]);
 });
+
+test('the arrow keys on a focused picture turn the light, not the slide', async ({ page, problems }) => {
+  await page.goto('./#/131');
+  const root = await ready(page, 'multitexturing');
+  const l0 = (await state(root)).light;
+  await root.locator('canvas[data-role=image]').focus();
+  await page.keyboard.press('ArrowRight');
+  await page.keyboard.press('ArrowUp');
+  await expect(page.locator('#app')).toHaveAttribute('data-slide', '131');
+  await expect.poll(async () => (await state(root)).light.azimuth_deg).toBeCloseTo(l0.azimuth_deg + 5, 5);
+  expect((await state(root)).light.elevation_deg).toBeCloseTo(l0.elevation_deg + 5, 5);
+  expect(problems.list).toEqual([]);
+});
