@@ -6,7 +6,9 @@
 use illum::catalog::{self, catalog};
 use illum::raster::{gouraud, phong, profile};
 use illum::ray::accel::{compare, grid_trace, objects, octree, octree_view};
-use illum::{diagram, image, light, measure, radiosity, raster, ray, scene, shading, spec};
+use illum::{
+    diagram, image, light, measure, radiosity, raster, ray, scene, shading, spec, texture,
+};
 use std::path::PathBuf;
 use ts_rs::{Config, TS};
 
@@ -106,6 +108,23 @@ fn typescript() -> String {
         catalog::BlinnExponent, catalog::PhongBlinn, catalog::PhongBlinnStats,
         catalog::SpecularVectors, catalog::VectorStats, catalog::Aim, catalog::SphereLight,
         catalog::BlinnFitRequest,
+        // Surface detail: the mapping scenes' parameters and what the bump slides read back.
+        scene::mapping::MappingObject, scene::mapping::Orbit, scene::mapping::LightAngles,
+        scene::detail::ImageSource, scene::detail::TextureSpec, scene::detail::SolidSpec,
+        scene::detail::BumpSpec, scene::detail::BumpRepairs, scene::detail::EnvironmentSource,
+        scene::detail::MapKind, scene::detail::EnvironmentSpec, scene::detail::Layer,
+        scene::detail::DisplacementSpec, scene::detail::SceneMaterial,
+        texture::TextureSurface, texture::Wrap, texture::solid::Solid, texture::solid::Wood,
+        texture::solid::Marble, texture::solid::Foam, texture::environment::Sky,
+        texture::environment::Room, texture::Method,
+        texture::bump::Differences, texture::bump::Scheme, texture::bump::BumpStep,
+        texture::bump_fd::WaveField,
+        raster::Interpolation, raster::DetailWork,
+        catalog::MappingScene, catalog::TexturedWork, catalog::MappingStats,
+        catalog::BumpProbe, catalog::BumpAnswer, catalog::BumpSphere,
+        catalog::DisplacementCompare, catalog::DisplacementStats, catalog::SideStats,
+        catalog::BumpRepresentation, catalog::RepresentationProbe,
+        catalog::RepresentationAnswer, catalog::RepresentationStats,
     ];
     // The mapping entries (slides 97–132), each with the types it is made of.
     let named = |d: &String| d.split_whitespace().nth(2).map(str::to_string);

@@ -8,6 +8,7 @@
 //! references) between requests, so dragging a light does not rebuild the teapot.
 
 mod accel;
+mod detail;
 mod illumination;
 mod mapping;
 mod mapping_chain;
@@ -20,6 +21,9 @@ mod session;
 mod traces;
 
 pub use accel::{AccelCompare, Pick, Raycast, RaycastStats, RaycastWork};
+pub use detail::{
+    BumpRepresentation, RepresentationAnswer, RepresentationProbe, RepresentationStats,
+};
 pub use illumination::*;
 pub use mapping::{
     BumpBackSide, BumpCoin, BumpGrazing, BumpGrid, BumpShadows, BumpSilhouette, BumpSphere,
@@ -254,6 +258,8 @@ pub fn catalog() -> &'static Catalog {
         traces.extend(illumination::traces());
         scenes.extend(mapping::scenes());
         traces.extend(mapping::traces());
+        scenes.extend(detail::scenes());
+        traces.extend(detail::traces());
         Catalog {
             scenes,
             traces,

@@ -26,6 +26,7 @@ use serde::{Deserialize, Serialize};
 /// How attributes are interpolated across a triangle.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, ts_rs::TS)]
 #[serde(rename_all = "snake_case")]
+#[ts(rename = "TextureInterpolation")]
 pub enum Interpolation {
     /// `A/w` and `1/w` linear in screen space, divided per pixel: correct under perspective.
     #[default]

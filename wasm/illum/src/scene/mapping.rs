@@ -100,6 +100,7 @@ impl MappingObject {
 /// object's framing distance.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 #[serde(default, deny_unknown_fields)]
+#[ts(rename = "MappingOrbit")]
 pub struct Orbit {
     pub azimuth_deg: f64,
     pub elevation_deg: f64,

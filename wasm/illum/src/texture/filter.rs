@@ -26,6 +26,7 @@ pub const MAX_LEVELS: usize = 16;
 /// A filter of the anti-aliasing slide.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, ts_rs::TS)]
 #[serde(rename_all = "snake_case")]
+#[ts(rename = "FilterMethod")]
 pub enum Method {
     /// The texel containing the footprint's centre.
     Nearest,
