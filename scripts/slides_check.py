@@ -50,7 +50,8 @@ def _registered_widgets():
         text = f.read()
     block = text[text.index("export const registry"):]
     block = block[: block.index("};")]
-    return set(_re.findall(r"'([a-z0-9-]+)':\s*\(\)\s*=>\s*import", block))
+    # An entry is `'id': () => import(...)` or a loader made by a helper, `'id': mapping('id')`.
+    return set(_re.findall(r"^\s*'([a-z0-9-]+)':\s*(?:\(\)\s*=>\s*import|[a-zA-Z]+\()", block, _re.M))
 
 
 KNOWN_WIDGETS = _registered_widgets()
