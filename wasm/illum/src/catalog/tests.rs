@@ -14,8 +14,11 @@ fn every_scene_renders_with_its_defaults() {
         assert!(!out.images.is_empty(), "{}", e.name);
         for img in &out.images {
             assert_eq!((img.width, img.height), (40, 30), "{}", e.name);
-            assert!(img.pixels.chunks(4).any(|p| p[0] > 0), "{}: black", e.name);
         }
+        // One picture of a row may be black by design (diffuse-row's k_d = 0 sphere without
+        // ambient light), but not all of them.
+        let lit = |img: &crate::image::RgbaImage| img.pixels.chunks(4).any(|p| p[0] > 0);
+        assert!(out.images.iter().any(lit), "{}: black", e.name);
         assert!(out.stats["cache"].is_object(), "{}", e.name);
     }
 }
