@@ -84,6 +84,20 @@ impl Camera {
     /// or parallel to the view direction another axis (z, then y) is used as up; `fov_deg` is
     /// clamped to [1, 170] and `near` to at least 10⁻⁶.
     pub fn projection(&self, width: u32, height: u32) -> Projection {
+        let (eye, forward, up) = self.eye_forward_up();
+        let view = glam::DMat4::look_to_rh(eye, forward, up).as_mat4();
+        Projection {
+            view,
+            near: self.near.max(NEAR_RANGE.0) as f32,
+            focal: (1.0 / self.tan_half_fov()) as f32,
+            width,
+            height,
+        }
+    }
+
+    /// The eye, the unit view direction and an up vector not parallel to it, with the
+    /// degenerate cases of [`Camera::projection`].
+    fn eye_forward_up(&self) -> (DVec3, DVec3, DVec3) {
         let eye = DVec3::from(self.position);
         let target = DVec3::from(self.look_at);
         let forward = (target - eye).try_normalize().unwrap_or(DVec3::NEG_Y);
@@ -91,15 +105,20 @@ impl Camera {
             .into_iter()
             .find(|u| u.cross(forward).length() > 1e-9 * u.length())
             .unwrap_or(DVec3::X);
-        let view = glam::DMat4::look_to_rh(eye, forward, up).as_mat4();
-        let fov = self.fov_deg.clamp(1.0, 170.0).to_radians();
-        Projection {
-            view,
-            near: self.near.max(NEAR_RANGE.0) as f32,
-            focal: (1.0 / (fov / 2.0).tan()) as f32,
-            width,
-            height,
-        }
+        (eye, forward, up)
+    }
+
+    /// `tan(fov/2)` of the vertical field of view, clamped to [1°, 170°] as the projection does.
+    pub fn tan_half_fov(&self) -> f64 {
+        (self.fov_deg.clamp(1.0, 170.0).to_radians() / 2.0).tan()
+    }
+
+    /// The camera's orthonormal frame in f64 — the same view as [`Camera::projection`], for ray
+    /// tracers: `(eye, right, up, forward)`.
+    pub fn frame(&self) -> (DVec3, DVec3, DVec3, DVec3) {
+        let (eye, forward, up) = self.eye_forward_up();
+        let right = forward.cross(up).normalize();
+        (eye, right, right.cross(forward), forward)
     }
 
     /// The camera position as a vector.

@@ -9,7 +9,7 @@ macro_rules! counts {
         /// Intersection tests performed, by kind, and tests saved, by reason. Every operation of
         /// the `ray` module that takes `&mut Counts` adds to it; sum counters of several rays
         /// with `+=`.
-        #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+        #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, ts_rs::TS)]
         pub struct Counts {
             $( $(#[$doc])* pub $field: u64, )*
         }

@@ -15,6 +15,10 @@
 //! - [`patch`] bicubic Bézier patches by Newton's method with a subdivision fallback;
 //! - [`shape`] the closed set of all of them, [`closest_hit`] over a list;
 //! - [`offset`] the secondary-ray origin offset against self-intersection;
+//! - the Whitted tracer (slides 36–54): [`world`] the scene turned into shapes once,
+//!   [`primary`] camera rays, [`shadow`] shadow feelers and whole-area-light verdicts,
+//!   [`optics`] reflection and refraction, [`trace`] the tracer, [`tree`] the ray tree of a
+//!   pixel, [`path`] the path tracer it is compared against, [`diagram`] the slides' diagrams;
 //! - [`experiments`] the error-against-run-time experiments of this module.
 //!
 //! **Conventions.** Hits are searched in the *open* interval `(t_min, t_max)`: a shadow feeler
@@ -26,25 +30,33 @@ pub mod aabb;
 pub mod bounding_sphere;
 pub mod counts;
 pub mod csg;
+pub mod diagram;
 pub mod experiments;
 pub mod hit;
 pub mod leaks;
 pub mod mesh;
 pub mod moller_trumbore;
 pub mod offset;
+pub mod optics;
 pub mod patch;
+pub mod path;
 pub mod plane;
 pub mod polygon;
 pub mod polyhedron;
+pub mod primary;
 pub mod quadratic;
 pub mod quadric;
 #[allow(clippy::module_inception)]
 pub mod ray;
 pub mod real;
+pub mod shadow;
 pub mod shape;
 pub mod sphere;
 pub mod sphere_precision;
+pub mod trace;
+pub mod tree;
 pub mod watertight;
+pub mod world;
 
 pub use aabb::Aabb;
 pub use bounding_sphere::BoundingSphere;
@@ -63,7 +75,10 @@ pub use ray::{Ray, Ray32, Ray64};
 pub use real::{Real, Vector};
 pub use shape::{any_hit, closest_hit, Shape};
 pub use sphere::Sphere;
+pub use trace::{TraceOptions, TraceWork, Tracer};
+pub use tree::{RayKind, RayNode};
 pub use watertight::WatertightRay;
+pub use world::{Geometry, World};
 
 use crate::error::Error;
 

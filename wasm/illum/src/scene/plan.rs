@@ -19,6 +19,13 @@ pub struct Plan {
     pub shadows: Vec<bool>,
     /// What was left out, with the reason.
     pub skipped: Vec<Skipped>,
+    /// Reflection rays are needed: some surface has `k_r > 0` (only a ray tracer casts them).
+    pub reflection: bool,
+    /// Refraction rays are needed: some surface has `k_t > 0`.
+    pub refraction: bool,
+    /// The passes only a ray tracer has (reflection and refraction rays) that this scene leaves
+    /// out, with the reason; kept apart from `skipped`, which every renderer reports.
+    pub ray_skipped: Vec<Skipped>,
 }
 
 /// Decides the passes of `scene`:
@@ -29,7 +36,10 @@ pub struct Plan {
 ///   object nothing can (it faces away from a light exactly where `N·L ≤ 0` leaves it out);
 /// - the diffuse pass runs only if some object's material has `k_d > 0` (in some channel) and
 ///   some light contributes;
-/// - the specular pass likewise with `k_s`.
+/// - the specular pass likewise with `k_s`;
+/// - a ray tracer's reflection rays only if some object's material has `k_r > 0`, its refraction
+///   rays only if some has `k_t > 0` (these do not depend on the lights: a mirror shows the
+///   ambient-lit scene even without them).
 ///
 /// A scene without objects needs nothing but is still a valid (black) scene.
 pub fn plan(scene: &Scene) -> Plan {
@@ -75,12 +85,32 @@ pub fn plan(scene: &Scene) -> Plan {
         "k_s",
         materials.iter().any(|m| m.ks.max() > 0.0),
     );
+    let mut ray_skipped = Vec::new();
+    let mut secondary = |name: &str, symbol: &str, any_coefficient: bool| {
+        if !any_coefficient {
+            ray_skipped.push(Skipped::new(name, format!("{symbol} = 0 on every surface")));
+        }
+        any_coefficient
+    };
+    let reflection = secondary(
+        "reflection rays",
+        "k_r",
+        materials.iter().any(|m| m.kr.max() > 0.0),
+    );
+    let refraction = secondary(
+        "refraction rays",
+        "k_t",
+        materials.iter().any(|m| m.kt.max() > 0.0),
+    );
     Plan {
         diffuse,
         specular,
         lights,
         shadows,
         skipped,
+        reflection,
+        refraction,
+        ray_skipped,
     }
 }
 
@@ -206,6 +236,28 @@ mod tests {
                 .len(),
             0
         );
+    }
+
+    #[test]
+    fn secondary_rays_only_where_a_coefficient_asks_for_them() {
+        let mut s = scene(0.5, 0.2, &[1.0]);
+        let p = plan(&s);
+        assert!(!p.reflection && !p.refraction);
+        assert_eq!(
+            p.ray_skipped,
+            [
+                Skipped::new("reflection rays", "k_r = 0 on every surface"),
+                Skipped::new("refraction rays", "k_t = 0 on every surface")
+            ]
+        );
+        s.materials.get_mut("m").unwrap().kt = Rgb([0.0, 0.0, 0.3]);
+        let p = plan(&s);
+        assert!(!p.reflection && p.refraction);
+        assert_eq!(p.ray_skipped.len(), 1);
+        // Without lights the mirror still reflects the ambient-lit scene.
+        let mut dark = scene(0.5, 0.2, &[0.0]);
+        dark.materials.get_mut("m").unwrap().kr = Rgb::grey(0.5);
+        assert!(plan(&dark).reflection);
     }
 
     #[test]

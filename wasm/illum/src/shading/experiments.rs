@@ -9,9 +9,7 @@ use crate::measure::{Experiment, Metric, Values};
 const ANGLES: usize = 91;
 
 fn cosines() -> Vec<f64> {
-    (0..ANGLES)
-        .map(|d| (d as f64).to_radians().cos())
-        .collect()
+    (0..ANGLES).map(|d| (d as f64).to_radians().cos()).collect()
 }
 
 /// `fresnel-<medium>`: setting 1 is Schlick's approximation, setting 2 the exact equations, both
@@ -72,7 +70,11 @@ mod tests {
             let (schlick, exact) = (c.points[0], c.points[1]);
             // Exact in f32 is off only by rounding; Schlick by its approximation.
             assert!(exact.error < 1e-5, "{}: {exact:?}", e.name);
-            assert!(schlick.error > 1e-3 && schlick.error < 0.2, "{}: {schlick:?}", e.name);
+            assert!(
+                schlick.error > 1e-3 && schlick.error < 0.2,
+                "{}: {schlick:?}",
+                e.name
+            );
         }
     }
 }

@@ -41,6 +41,41 @@ pub struct Material {
     /// A medium whose Fresnel reflectance `W(θ)` replaces `k_s` (slide "Fresnel Specular
     /// Reflection Coefficient"); `none` keeps the constant `k_s`.
     pub fresnel: Medium,
+    /// A solid checkerboard of two diffuse colours (`kd` and the checker's), for the ray
+    /// tracer's checkered floor; `null` for none. The polygon renderer draws `kd` throughout.
+    pub checker: Option<Checker>,
+}
+
+/// A solid (3D) checkerboard: the cubes of side `size` whose index sum
+/// `⌊x/size⌋ + ⌊y/size⌋ + ⌊z/size⌋` is odd take the diffuse coefficient `kd` of the checker,
+/// the others the material's own. A surface point takes the colour of the cube half a square
+/// beneath it (`P − N·size/2`), so a surface lying on a lattice plane (the floor `z = 0`) shows
+/// clean squares instead of the speckle of points rounded to either side of the plane.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, ts_rs::TS)]
+#[serde(default, deny_unknown_fields)]
+pub struct Checker {
+    pub kd: Rgb,
+    pub size: f64,
+}
+
+impl Default for Checker {
+    fn default() -> Self {
+        Checker {
+            kd: Rgb::grey(0.15),
+            size: 1.0,
+        }
+    }
+}
+
+impl Checker {
+    /// Whether the surface point `p` with unit normal `n` takes the checker's colour.
+    /// Non-finite coordinates count as the material's own colour.
+    pub fn odd_at(&self, p: [f64; 3], n: [f64; 3]) -> bool {
+        let s: f64 = (0..3)
+            .map(|k| ((p[k] - 0.5 * self.size * n[k]) / self.size).floor())
+            .sum();
+        s.is_finite() && s.rem_euclid(2.0) == 1.0
+    }
 }
 
 impl Default for Material {
@@ -54,6 +89,7 @@ impl Default for Material {
             kt: Rgb::grey(0.0),
             eta: 1.5,
             fresnel: Medium::None,
+            checker: None,
         }
     }
 }
@@ -83,6 +119,13 @@ impl Material {
                     "copper",
                 ]),
             ),
+            field(
+                "checker",
+                crate::spec::optional(object(vec![
+                    field("kd", colour(0.0, 1.0)),
+                    field("size", crate::spec::positive(1e6)),
+                ])),
+            ),
         ])
     }
 
@@ -111,4 +154,28 @@ pub struct Coefficients<V: Vector> {
     pub ns_whole: Option<i32>,
     /// The medium whose `W(θ)` replaces `k_s` (none: `k_s`).
     pub fresnel: Medium,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_checker_alternates_by_cube() {
+        let c = Checker {
+            kd: Rgb::grey(0.0),
+            size: 2.0,
+        };
+        let up = [0.0, 0.0, 1.0];
+        // The floor z = 0 looks into the cubes just below it (index −1 in z).
+        assert!(c.odd_at([0.5, 0.5, 0.0], up));
+        assert!(!c.odd_at([2.5, 0.5, 0.0], up));
+        assert!(!c.odd_at([-0.5, 0.5, 0.0], up));
+        // Rounded to either side of the plane: the same square.
+        assert_eq!(
+            c.odd_at([0.5, 0.5, 1e-12], up),
+            c.odd_at([0.5, 0.5, -1e-12], up)
+        );
+        assert!(!c.odd_at([f64::NAN, 0.0, 0.0], up));
+    }
 }

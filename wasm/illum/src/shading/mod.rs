@@ -16,7 +16,7 @@ pub use ambient::ambient;
 pub use colour::{luminance, Rgb};
 pub use fresnel::Medium;
 pub use lambert::{ambient_plus_diffuse, lambert, lambert_cos};
-pub use material::{Coefficients, Material, Specular, MAX_EXPONENT};
+pub use material::{Checker, Coefficients, Material, Specular, MAX_EXPONENT};
 pub use model::{Lighting, Occlusion, Passes, ShadeWork, Terms, Unoccluded};
 pub use real::{Real, Vector};
 pub use specular::{halfway, lobe, lobe_with, reflect};
