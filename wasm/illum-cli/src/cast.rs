@@ -6,17 +6,17 @@
 //! scene's `objects`, `primitive` is the triangle of a mesh (0 for other objects), `t` is in units
 //! of the ray's direction. A malformed line exits 2 naming its line number.
 //!
-//! The scene is read by [`load_shapes`], which understands the part of the scene format that
-//! casting needs — `objects` of type `sphere {center, radius}` and `mesh {positions, indices}`
-//! — until the core's scene description replaces it. The other top-level fields of the format
-//! (`camera`, `lights`, `materials`) and an object's `material` are accepted and not read;
-//! anything else, and every wrong type or value, is an error naming the field's path
-//! (`objects[2].radius`).
+//! The scene file is the full scene description (ARCHITECTURE.md "Scene files"; every object
+//! type, errors naming the field's path), turned into the ray tracer's shapes by the core
+//! ([`illum::ray::Geometry`]): a plane is its square of half side `size`, the teapot its Bézier
+//! patches, a cylinder or cone its clipped quadric. Rays are cast through the same one function
+//! as the tracer's ([`illum::ray::Geometry::closest`]).
 
 use crate::Output;
 use glam::DVec3;
-use illum::ray::{closest_hit, Counts, Ray64, Shape, Sphere, TriangleMesh};
-use serde_json::{json, Map, Value};
+use illum::ray::{Counts, Geometry, Ray64, Shape};
+use illum::scene::Scene;
+use serde_json::json;
 use std::path::{Path, PathBuf};
 
 #[derive(clap::Args)]
@@ -33,112 +33,16 @@ pub struct Args {
 }
 
 /// The scene file's objects as shapes, in file order.
-pub fn load_shapes(path: &Path) -> Result<Vec<Shape>, String> {
+pub fn load_shapes(path: &Path) -> Result<Geometry, String> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| format!("--scene: cannot read {}: {e}", path.display()))?;
     parse_shapes(&text).map_err(|e| format!("--scene {}: {e}", path.display()))
 }
 
-/// The objects of a scene given as JSON text (see the module comment for what is read).
-pub fn parse_shapes(text: &str) -> Result<Vec<Shape>, String> {
-    let root: Value = serde_json::from_str(text).map_err(|e| format!("not valid JSON: {e}"))?;
-    let root = root.as_object().ok_or("the scene must be a JSON object")?;
-    for key in root.keys() {
-        if !["objects", "camera", "lights", "materials"].contains(&key.as_str()) {
-            return Err(format!("{key}: unknown field"));
-        }
-    }
-    let objects = root
-        .get("objects")
-        .ok_or("objects: missing")?
-        .as_array()
-        .ok_or("objects: must be an array")?;
-    objects
-        .iter()
-        .enumerate()
-        .map(|(i, o)| parse_object(&format!("objects[{i}]"), o))
-        .collect()
-}
-
-fn parse_object(path: &str, value: &Value) -> Result<Shape, String> {
-    let obj = value
-        .as_object()
-        .ok_or(format!("{path}: must be an object"))?;
-    let kind = obj
-        .get("type")
-        .ok_or(format!("{path}.type: missing"))?
-        .as_str()
-        .ok_or(format!("{path}.type: must be a string"))?;
-    let allowed: &[&str] = match kind {
-        "sphere" => &["type", "center", "radius", "material"],
-        "mesh" => &["type", "positions", "indices", "material"],
-        other => return Err(format!("{path}.type: unknown object type '{other}'")),
-    };
-    for key in obj.keys() {
-        if !allowed.contains(&key.as_str()) {
-            return Err(format!("{path}.{key}: unknown field for a {kind}"));
-        }
-    }
-    if let Some(m) = obj.get("material") {
-        if !m.is_string() {
-            return Err(format!("{path}.material: must be a string"));
-        }
-    }
-    let core_error = |e: illum::Error| format!("{path}.{e}");
-    match kind {
-        "sphere" => {
-            let c = numbers(obj, path, "center")?;
-            if c.len() != 3 {
-                return Err(format!("{path}.center: must be [x, y, z]"));
-            }
-            let radius = number(obj, path, "radius")?;
-            Sphere::new(DVec3::new(c[0], c[1], c[2]), radius)
-                .map(Shape::Sphere)
-                .map_err(core_error)
-        }
-        _ => {
-            let positions = numbers(obj, path, "positions")?;
-            let indices = field(obj, path, "indices")?
-                .as_array()
-                .ok_or(format!("{path}.indices: must be an array"))?
-                .iter()
-                .enumerate()
-                .map(|(k, v)| {
-                    v.as_u64()
-                        .and_then(|i| u32::try_from(i).ok())
-                        .ok_or(format!(
-                            "{path}.indices[{k}]: must be a non-negative integer below 2^32"
-                        ))
-                })
-                .collect::<Result<Vec<u32>, String>>()?;
-            TriangleMesh::from_flat(&positions, &indices)
-                .map(Shape::Mesh)
-                .map_err(core_error)
-        }
-    }
-}
-
-fn field<'a>(obj: &'a Map<String, Value>, path: &str, key: &str) -> Result<&'a Value, String> {
-    obj.get(key).ok_or(format!("{path}.{key}: missing"))
-}
-
-fn number(obj: &Map<String, Value>, path: &str, key: &str) -> Result<f64, String> {
-    field(obj, path, key)?
-        .as_f64()
-        .ok_or(format!("{path}.{key}: must be a number"))
-}
-
-fn numbers(obj: &Map<String, Value>, path: &str, key: &str) -> Result<Vec<f64>, String> {
-    field(obj, path, key)?
-        .as_array()
-        .ok_or(format!("{path}.{key}: must be an array of numbers"))?
-        .iter()
-        .enumerate()
-        .map(|(k, v)| {
-            v.as_f64()
-                .ok_or(format!("{path}.{key}[{k}]: must be a number"))
-        })
-        .collect()
+/// The shapes of a scene given as JSON text.
+pub fn parse_shapes(text: &str) -> Result<Geometry, String> {
+    let scene = Scene::from_json(text).map_err(|e| e.to_string())?;
+    Geometry::from_scene(&scene).map_err(|e| e.to_string())
 }
 
 /// Parses the rays file: six numbers per line; a line of anything else (including a blank
@@ -168,7 +72,7 @@ pub fn parse_rays(text: &str) -> Result<Vec<Ray64>, String> {
 }
 
 pub fn run(a: &Args) -> Result<Output, String> {
-    let shapes = load_shapes(&a.scene)?;
+    let geometry = load_shapes(&a.scene)?;
     let text = std::fs::read_to_string(&a.rays)
         .map_err(|e| format!("--rays: cannot read {}: {e}", a.rays.display()))?;
     let rays = parse_rays(&text)?;
@@ -176,8 +80,13 @@ pub fn run(a: &Args) -> Result<Output, String> {
     let hits: Vec<Option<(f64, u32, u32)>> = rays
         .iter()
         .map(|r| {
-            closest_hit(&shapes, r, 0.0, f64::INFINITY, &mut counts)
-                .map(|h| (h.t, h.object, h.primitive))
+            geometry
+                .closest(r, 0.0, f64::INFINITY, &mut counts)
+                .map(|h| {
+                    // The triangle of a mesh; other objects are one primitive.
+                    let mesh = matches!(geometry.shapes[h.object as usize], Shape::Mesh(_));
+                    (h.t, h.object, if mesh { h.primitive } else { 0 })
+                })
         })
         .collect();
     let mut out_text = String::new();
@@ -208,7 +117,7 @@ mod tests {
         let err = |s: &str| parse_shapes(s).err().unwrap();
         assert_eq!(
             err(r#"{"objects": [{"type": "sphere", "center": [0,0,0], "radius": -1}]}"#),
-            "objects[0].radius: must be > 0 and finite, got -1"
+            "objects[0].radius: must be > 0, got -1"
         );
         assert!(
             err(r#"{"objects": [{"type": "sphere", "center": [0,0], "radius": 1}]}"#)
@@ -216,29 +125,26 @@ mod tests {
         );
         assert!(
             err(r#"{"objects": [{"type": "sphere", "center": [0,0,0], "radius": "1"}]}"#)
-                .starts_with("objects[0].radius: must be a number")
+                .starts_with("objects[0].radius")
         );
-        assert!(err(r#"{"objects": [{"type": "cone"}]}"#).starts_with("objects[0].type"));
+        assert!(err(r#"{"objects": [{"type": "torus"}]}"#).starts_with("objects[0].type"));
         assert!(err(r#"{"objects": [], "colour": 1}"#).starts_with("colour: unknown"));
-        assert!(err(
-            r#"{"objects": [{"type": "mesh", "positions": [0,0,0], "indices": [0,0,-1]}]}"#
-        )
-        .starts_with("objects[0].indices[2]"));
         assert!(err(
             r#"{"objects": [{"type": "mesh", "positions": [0,0,0], "indices": [0,0,1]}]}"#
         )
-        .starts_with("objects[0].indices[2]: vertex index 1"));
+        .starts_with("objects[0].indices[2]"));
         assert!(err(
             r#"{"objects": [{"type": "sphere", "center": [0,0,0], "radius": 1, "r": 2}]}"#
         )
         .starts_with("objects[0].r: unknown field"));
         assert!(err("[]").contains("JSON object"));
         let ok = parse_shapes(
-            r#"{"camera": {}, "objects": [{"type": "sphere", "center": [0,0,0], "radius": 1,
-               "material": "glass"}]}"#,
+            r#"{"camera": {}, "materials": {"glass": {"kt": 0.9}},
+               "objects": [{"type": "sphere", "center": [0,0,0], "radius": 1, "material": "glass"},
+                           {"type": "cone", "radius": 1, "height": 2}]}"#,
         )
         .unwrap();
-        assert_eq!(ok.len(), 1);
+        assert_eq!(ok.shapes.len(), 2);
     }
 
     #[test]

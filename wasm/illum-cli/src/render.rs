@@ -1,6 +1,9 @@
-//! `illum render --scene NAME|FILE.json [--params JSON] [--shading M] --width W --height H
-//! --out FILE.png [--json]`: any scene of the catalog (`illum catalog` lists them), or a scene
-//! file, rendered to PNG. A scene with several images writes `FILE.png`, `FILE-1.png`, …
+//! `illum render --scene NAME|FILE.json [--params JSON] [--shading M] [--spp N] --width W
+//! --height H --out FILE.png [--json]`: any scene of the catalog (`illum catalog` lists them), or
+//! a scene file, rendered to PNG. A scene with several images writes `FILE.png`, `FILE-1.png`, …
+//! A scene file with reflective, transparent, checkered or shadowing content is ray traced
+//! (`raytrace`), any other one drawn by the polygon renderer (`scene-file`); the JSON output
+//! holds the rays cast by kind and the passes left out with their reason.
 
 use crate::Output;
 use illum::catalog::{Screen, Session};
@@ -16,9 +19,14 @@ pub struct Args {
     #[arg(long)]
     pub scene: String,
     /// The polygon scenes and scene files: the shading method (default phong; `exact` is the
-    /// exact-normal reference).
+    /// exact-normal reference). With a scene file it asks for the polygon renderer even where
+    /// the scene would be ray traced.
     #[arg(long, value_parser = ["flat", "gouraud", "phong", "exact"])]
     pub shading: Option<String>,
+    /// Samples per pixel, a square number n² (1, 4, 9, …, 1024): the ray tracer's primary rays
+    /// (n × n, jittered) or the lambert sphere's n × n samples.
+    #[arg(long)]
+    pub spp: Option<u32>,
     #[arg(long, default_value_t = 512)]
     pub width: u32,
     #[arg(long, default_value_t = 512)]
@@ -53,11 +61,47 @@ fn request(a: &Args) -> Result<(String, Value), String> {
                 short(&e.to_string())
             )
         })?;
+        // The core decides which renderer the scene needs (a bad field is named here already).
+        let parsed = illum::scene::Scene::from_json(&scene.to_string())
+            .map_err(|e| format!("--scene {}: scene.{e}", a.scene))?;
         params["scene"] = scene;
-        "scene-file".to_string()
+        // `--shading` asks for the polygon renderer by name.
+        if a.shading.is_some() {
+            "scene-file".to_string()
+        } else {
+            illum::catalog::renderer_for(&parsed).to_string()
+        }
     } else {
         a.scene.clone()
     };
+    if let Some(spp) = a.spp {
+        let n = (spp as f64).sqrt().round() as u32;
+        if n * n != spp || n == 0 {
+            return Err(format!(
+                "--spp: must be a square number n² (1, 4, 9, …, 1024), got {spp}"
+            ));
+        }
+        match name.as_str() {
+            "lambert-sphere" => params["samples"] = json!(n),
+            "raytrace"
+            | "raytrace-light-sources"
+            | "raytrace-effects"
+            | "raytrace-aspects"
+            | "global-illumination"
+            | "surfaces" => {
+                if !params["options"].is_object() {
+                    params["options"] = json!({});
+                }
+                params["options"]["samples"] = json!(n);
+            }
+            _ => {
+                return Err(format!(
+                    "--spp: the scene '{}' takes no samples per pixel",
+                    a.scene
+                ))
+            }
+        }
+    }
     if let Some(method) = &a.shading {
         if !["polygon-scene", "teapot", "scene-file"].contains(&name.as_str()) {
             return Err(format!(
@@ -88,8 +132,24 @@ pub fn run(a: &Args) -> Result<Output, String> {
         write_png(img, path)?;
     }
     let first = &out.images[0];
+    // Rays by kind (0 for a scene drawn without rays) and the passes left out.
+    let work = &out.stats["work"];
+    let count = |k: &str| work.get(k).and_then(Value::as_u64).unwrap_or(0);
+    let rays = json!({
+        "primary": count("primary"),
+        "shadow": count("shadow"),
+        "reflection": count("reflection"),
+        "refraction": count("refraction"),
+    });
+    let skipped = out
+        .stats
+        .get("skipped")
+        .cloned()
+        .unwrap_or_else(|| json!([]));
     Ok(Output {
         json: json!({
+            "rays": rays,
+            "skipped": skipped,
             "scene": a.scene,
             "width": first.width,
             "height": first.height,

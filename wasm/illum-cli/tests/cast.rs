@@ -65,6 +65,7 @@ fn small_scene_against_closed_forms() {
         "small.json",
         &json!({
             "camera": {"position": [0, 0, 0]},
+            "materials": {"m": {"kd": 0.5}},
             "objects": [
                 {"type": "sphere", "center": [0, 0, -10], "radius": 2, "material": "m"},
                 {"type": "mesh",

@@ -256,20 +256,29 @@ pub struct Sanitized<P> {
 /// default and named in `problems`. Nested objects are merged the same way, field by field.
 /// Anything that is not an object leaves everything at the defaults.
 pub fn sanitize<P: Params>(raw: &Value) -> Sanitized<P> {
+    sanitize_from(
+        &serde_json::to_value(P::default()).unwrap_or(Value::Null),
+        raw,
+    )
+}
+
+/// [`sanitize`] starting from `defaults` (the JSON of a valid `P`, e.g. a built-in scene a
+/// catalog entry presets) instead of `P::default()`.
+pub fn sanitize_from<P: Params>(defaults: &Value, raw: &Value) -> Sanitized<P> {
     let mut problems = Vec::new();
-    let defaults = serde_json::to_value(P::default()).unwrap_or(Value::Null);
+    let fallback = || from_value::<P>("defaults", defaults.clone()).unwrap_or_default();
     let Some(fields) = raw.as_object() else {
         if !raw.is_null() {
             problems.push("the state is not a JSON object".to_string());
         }
         return Sanitized {
-            value: P::default(),
+            value: fallback(),
             problems,
         };
     };
-    let mut accepted = defaults;
+    let mut accepted = defaults.clone();
     merge_fields::<P>(&P::spec(), &mut accepted, &[], fields, &mut problems);
-    let value = from_value::<P>("state", accepted).unwrap_or_default();
+    let value = from_value::<P>("state", accepted).unwrap_or_else(|_| fallback());
     Sanitized { value, problems }
 }
 

@@ -5,7 +5,8 @@
 
 use illum::catalog::{self, catalog};
 use illum::raster::{gouraud, phong, profile};
-use illum::{image, light, measure, raster, scene, shading, spec};
+use illum::ray::{diagram, leaks, polygon, primary, shadow, side_view, sphere_precision, tree};
+use illum::{image, light, measure, raster, ray, scene, shading, spec};
 use std::path::PathBuf;
 use ts_rs::{Config, TS};
 
@@ -24,14 +25,14 @@ fn typescript() -> String {
     let cfg = &cfg;
     let parts = decls![cfg;
         spec::Kind, spec::Field, spec::Variant,
-        shading::Rgb, shading::Material, shading::Specular,
-        light::Light,
+        shading::Rgb, shading::Material, shading::Specular, shading::Medium, shading::Checker,
+        light::Light, light::Attenuation, light::Sampling,
         raster::Camera, raster::Shading, raster::Options, raster::Stats,
         gouraud::Vertex, gouraud::Evaluation, gouraud::Pixel, gouraud::EdgeTerms,
         gouraud::PixelTerms, gouraud::ScanlineTerms, gouraud::Trace, gouraud::Gouraud,
         phong::NormalVertex, phong::NormalPixel, phong::NormalScanline,
         profile::Kink, profile::Profile,
-        scene::Skipped, scene::Scene, scene::Object, scene::Normals,
+        scene::Skipped, scene::Scene, scene::Object, scene::Normals, scene::Fog, image::Tone,
         scene::polygon::MeshKind, scene::polygon::Framing, scene::polygon::PolygonMaterial,
         scene::polygon::Illumination,
         scene::polygon::PolygonScene,
@@ -45,6 +46,26 @@ fn typescript() -> String {
         catalog::GouraudRequest, catalog::NormalsRequest, catalog::ProfileRequest,
         catalog::LambertLight, catalog::HighlightLight, catalog::LightAnswer,
         catalog::TessellationRequest, catalog::MeshData,
+        ray::Counts, ray::TraceOptions, ray::TraceWork, primary::Supersampling,
+        ray::world::Normalised, shadow::Feeler,
+        tree::RayKind, tree::NodeHit, tree::LightSeen, tree::Stopped, tree::RayNode,
+        tree::AlgorithmStep,
+        side_view::SideView, side_view::SideShape, side_view::SideLight, side_view::SideRay,
+        side_view::SideFeeler,
+        diagram::DiagramSlide, diagram::DiagramRequest, diagram::DiagramShape,
+        diagram::Occluded, diagram::DiagramHit, diagram::Diagram,
+        polygon::FillRule, polygon::Step,
+        leaks::LeakMesh, leaks::Precision, leaks::LeakParams, leaks::Crossings, leaks::FailedRay,
+        leaks::LeakReport,
+        sphere_precision::PrecisionParams, sphere_precision::MethodError,
+        sphere_precision::PrecisionPoint,
+        catalog::RayTrace, catalog::RayTraceStats, catalog::GlobalIllumination,
+        catalog::GlobalWork, catalog::GlobalStats, catalog::RayTreeRequest,
+        catalog::RayTreeAnswer, catalog::LightDrag, catalog::LightMoved,
+        catalog::SurfaceKind, catalog::Surfaces, catalog::SurfacesStats,
+        catalog::PolyhedronKind, catalog::PolyhedronScene, catalog::PolyhedronStats,
+        catalog::PrecisionImage, catalog::PrecisionWork, catalog::PrecisionStats,
+        catalog::InsideOutsideRequest, catalog::InsideOutside, catalog::LeakView,
     ];
     let mut out = String::from(
         "// Generated from the Rust types of the core by `cargo test -p illum --test generated`\n\

@@ -7,14 +7,25 @@
 //! Requests run in a [`Session`], which keeps what is expensive to build (meshes, experiment
 //! references) between requests, so dragging a light does not rebuild the teapot.
 
+mod intersect;
 mod scenes;
 mod session;
+mod trace;
 mod traces;
 
+pub use intersect::{
+    InsideOutside, InsideOutsideRequest, LeakView, PolyhedronKind, PolyhedronScene,
+    PolyhedronStats, PrecisionImage, PrecisionStats, PrecisionWork, SurfaceKind, Surfaces,
+    SurfacesStats,
+};
 pub use scenes::{
     CompareStats, MethodStats, PolygonStats, SceneFile, SceneFileStats, ShadingCompare,
 };
 pub use session::{CacheUse, ExperimentStep, Session};
+pub use trace::{
+    renderer_for, GlobalIllumination, GlobalStats, GlobalWork, LightDrag, LightMoved, RayTrace,
+    RayTraceStats, RayTreeAnswer, RayTreeRequest,
+};
 pub use traces::{
     GouraudRequest, HighlightLight, LambertLight, LightAnswer, MeshData, NormalsRequest,
     ProfileRequest, TessellationRequest,
@@ -80,9 +91,11 @@ pub struct SceneEntry {
     pub defaults: Value,
     /// Fields fixed by this entry (an alias of another scene with some fields set).
     pub fixed: Value,
-    sanitize: fn(&Value) -> spec::Sanitized<Value>,
+    sanitize: Box<Sanitize>,
     run: Box<SceneRun>,
 }
+
+type Sanitize = dyn Fn(&Value) -> spec::Sanitized<Value> + Send + Sync;
 
 /// One step trace of the catalog: an algorithm run with its steps recorded.
 pub struct TraceEntry {
@@ -134,10 +147,35 @@ impl SceneEntry {
             spec: P::spec(),
             defaults: serde_json::to_value(P::default()).unwrap_or(Value::Null),
             fixed: Value::Object(Default::default()),
-            sanitize: sanitize_as::<P>,
+            sanitize: Box::new(sanitize_as::<P>),
             run: Box::new(move |session, value, screen| {
                 run(session, spec::from_value(name, value)?, screen)
             }),
+        }
+    }
+
+    /// The entry with other defaults (a preset: a built-in scene for the same parameters). A
+    /// request's top-level fields replace the preset's; absent ones keep it, and a link's state
+    /// is restored onto it.
+    pub fn presetting<P: Params + 'static>(self, preset: P) -> SceneEntry {
+        let defaults = serde_json::to_value(preset).unwrap_or(Value::Null);
+        let inner = self.run;
+        let (d, s) = (defaults.clone(), defaults.clone());
+        SceneEntry {
+            defaults,
+            sanitize: Box::new(move |raw| {
+                let out = spec::sanitize_from::<P>(&s, raw);
+                spec::Sanitized {
+                    value: serde_json::to_value(&out.value).unwrap_or(Value::Null),
+                    problems: out.problems,
+                }
+            }),
+            run: Box::new(move |session, value, screen| {
+                let mut full = d.clone();
+                merge(&mut full, &value);
+                inner(session, full, screen)
+            }),
+            ..self
         }
     }
 
@@ -212,10 +250,13 @@ fn merge(value: &mut Value, fixed: &Value) {
 pub fn catalog() -> &'static Catalog {
     static CATALOG: OnceLock<Catalog> = OnceLock::new();
     CATALOG.get_or_init(|| {
-        let scenes = scenes::all();
+        let mut scenes = scenes::all();
+        scenes.extend(trace::scenes());
+        let mut traces = traces::all();
+        traces.extend(trace::traces());
         Catalog {
             scenes,
-            traces: traces::all(),
+            traces,
             experiments: crate::measure::experiments::all()
                 .into_iter()
                 .map(|e| ExperimentInfo {

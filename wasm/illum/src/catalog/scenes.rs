@@ -56,7 +56,7 @@ pub(super) fn all() -> Vec<SceneEntry> {
     ]
 }
 
-fn stats_value(s: &impl Serialize) -> Result<Value, Error> {
+pub(super) fn stats_value(s: &impl Serialize) -> Result<Value, Error> {
     serde_json::to_value(s).map_err(|e| Error::Invalid(e.to_string()))
 }
 

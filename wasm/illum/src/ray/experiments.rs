@@ -23,15 +23,20 @@ pub const GRID: usize = 16;
 /// count as an error of `t + 1`).
 pub const MISS: f64 = -1.0;
 
-/// Every experiment of the module.
+/// Every experiment of the module (with the tracers' of [`super::trace_experiments`]).
 pub fn experiments() -> Vec<Experiment> {
-    vec![patch_tolerance(&PatchSettings::default())]
+    let mut all = vec![patch_tolerance(&PatchSettings::default())];
+    all.extend(super::trace_experiments::experiments());
+    all
 }
 
 /// An experiment by name with the widget's JSON parameters, or `None` for a name that is not
 /// this module's. `patch-tolerance` takes [`PatchSettings`]; a `tolerance` given there joins
 /// the ladder so the widget's setting has its point on the curve.
 pub fn by_name(name: &str, params_json: &str) -> Option<Result<Experiment, Error>> {
+    if let Some(e) = super::trace_experiments::by_name(name, params_json) {
+        return Some(e);
+    }
     (name == PATCH_TOLERANCE).then(|| {
         let s: PatchSettings = serde_json::from_str(params_json)
             .map_err(|e| Error::Invalid(format!("{PATCH_TOLERANCE} parameters: {e}")))?;

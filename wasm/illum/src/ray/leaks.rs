@@ -25,7 +25,7 @@ pub struct ClosedMesh {
 }
 
 /// Which closed mesh the rays are aimed at.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, ts_rs::TS)]
 #[serde(rename_all = "snake_case")]
 pub enum LeakMesh {
     Tetrahedron,
@@ -36,8 +36,9 @@ pub enum LeakMesh {
 }
 
 /// The precision both tests run in.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, ts_rs::TS)]
 #[serde(rename_all = "snake_case")]
+#[ts(rename = "LeakPrecision")]
 pub enum Precision {
     #[default]
     F32,
@@ -45,7 +46,7 @@ pub enum Precision {
 }
 
 /// The widget's knobs; `{}` is the default.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct LeakParams {
     pub mesh: LeakMesh,
@@ -70,7 +71,7 @@ impl Default for LeakParams {
 }
 
 /// The crossing counts of one test.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default, ts_rs::TS)]
 pub struct Crossings {
     /// Rays crossing fewer than twice.
     pub leaks: u32,
@@ -79,16 +80,18 @@ pub struct Crossings {
 }
 
 /// A ray that one of the tests got wrong, for drawing.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, ts_rs::TS)]
 pub struct FailedRay {
+    #[ts(as = "[f64; 3]")]
     pub origin: DVec3,
+    #[ts(as = "[f64; 3]")]
     pub direction: DVec3,
     /// How many triangles the test hit (2 is right).
     pub crossings: u32,
 }
 
 /// What [`leak_test`] found.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
 pub struct LeakReport {
     pub rays: u32,
     pub triangles: u32,

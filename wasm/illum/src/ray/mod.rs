@@ -18,7 +18,8 @@
 //! - the Whitted tracer (slides 36–54): [`world`] the scene turned into shapes once,
 //!   [`primary`] camera rays, [`shadow`] shadow feelers and whole-area-light verdicts,
 //!   [`optics`] reflection and refraction, [`trace`] the tracer, [`tree`] the ray tree of a
-//!   pixel, [`path`] the path tracer it is compared against, [`diagram`] the slides' diagrams;
+//!   pixel and [`side_view`] its side view, [`path`] the path tracer it is compared against,
+//!   [`diagram`] the slides' diagrams, [`trace_experiments`] their error against run time;
 //! - [`experiments`] the error-against-run-time experiments of this module.
 //!
 //! **Conventions.** Hits are searched in the *open* interval `(t_min, t_max)`: a shadow feeler
@@ -51,9 +52,11 @@ pub mod ray;
 pub mod real;
 pub mod shadow;
 pub mod shape;
+pub mod side_view;
 pub mod sphere;
 pub mod sphere_precision;
 pub mod trace;
+pub mod trace_experiments;
 pub mod tree;
 pub mod watertight;
 pub mod world;

@@ -33,7 +33,7 @@ use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
 /// How crossings of the test ray decide "inside".
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, ts_rs::TS)]
 #[serde(rename_all = "snake_case")]
 pub enum FillRule {
     /// Inside when the test ray crosses the boundary an odd number of times (crossing number).
@@ -71,8 +71,9 @@ pub struct Polygon {
 }
 
 /// One step of a traced polygon test, in the order the algorithm takes them.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
 #[serde(tag = "kind", rename_all = "snake_case")]
+#[ts(rename = "PolygonStep")]
 pub enum Step {
     /// Front-face selection: `u·N` and whether the face is kept.
     FrontFace { n_dot_u: f64, kept: bool },
@@ -81,16 +82,23 @@ pub enum Step {
         numerator: f64,
         n_dot_u: f64,
         s: Option<f64>,
+        #[ts(as = "Option<[f64; 3]>")]
         point: Option<DVec3>,
         /// Whether `s` lies in the ray's open interval.
         in_range: bool,
     },
     /// The point in the projection that drops `dropped_axis`.
-    Project { dropped_axis: usize, point: DVec2 },
+    Project {
+        dropped_axis: usize,
+        #[ts(as = "[f64; 2]")]
+        point: DVec2,
+    },
     /// One edge examined by the test ray.
     Edge {
         edge: usize,
+        #[ts(as = "[f64; 2]")]
         from: DVec2,
+        #[ts(as = "[f64; 2]")]
         to: DVec2,
         /// One endpoint strictly above the point, the other at or below (half-open rule).
         straddles: bool,

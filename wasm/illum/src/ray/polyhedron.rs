@@ -20,6 +20,9 @@ pub struct Polyhedron {
     pub bounding_sphere: BoundingSphere,
     /// The slide's front-face selection, or both sides (needed for rays starting inside).
     pub selection: FaceSelection,
+    /// Whether the bounding sphere rejects rays before the faces are tested (on by default;
+    /// off to show what it saves).
+    pub rejection: bool,
 }
 
 impl Polyhedron {
@@ -61,6 +64,7 @@ impl Polyhedron {
             faces: polygons,
             bounding_sphere,
             selection,
+            rejection: true,
         })
     }
 
@@ -98,10 +102,12 @@ impl Intersect for Polyhedron {
         t_max: f64,
         counts: &mut Counts,
     ) -> Option<Hit> {
-        counts.bounding_sphere += 1;
-        if !self.bounding_sphere.hits(ray, t_min, t_max) {
-            counts.saved_by_bounding_sphere += self.faces.len() as u64;
-            return None;
+        if self.rejection {
+            counts.bounding_sphere += 1;
+            if !self.bounding_sphere.hits(ray, t_min, t_max) {
+                counts.saved_by_bounding_sphere += self.faces.len() as u64;
+                return None;
+            }
         }
         let mut best: Option<Hit> = None;
         for (k, face) in self.faces.iter().enumerate() {
@@ -140,6 +146,16 @@ mod tests {
             .intersect_counted(&miss, 0.0, f64::INFINITY, &mut counts)
             .is_none());
         assert_eq!(counts.saved_by_bounding_sphere, 6);
+        // Without the rejection the miss costs the face tests.
+        let plain = Polyhedron {
+            rejection: false,
+            ..c
+        };
+        let mut more = Counts::default();
+        assert!(plain
+            .intersect_counted(&miss, 0.0, f64::INFINITY, &mut more)
+            .is_none());
+        assert_eq!((more.bounding_sphere, more.plane), (0, 1));
         assert!(Polyhedron::new(&[DVec3::ZERO], &[vec![0, 1, 2]], FaceSelection::Both).is_err());
     }
 }

@@ -18,7 +18,7 @@ use glam::{DVec3, Vec3};
 use serde::{Deserialize, Serialize};
 
 /// The widget's knobs; `{}` is the default curve.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize, ts_rs::TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct PrecisionParams {
     /// The sphere's radius `r`, in `[10⁻³, 10³]`.
@@ -42,7 +42,7 @@ impl Default for PrecisionParams {
 }
 
 /// One method's errors at one distance.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, ts_rs::TS)]
 pub struct MethodError {
     /// Rays whose hit-or-miss verdict differs from the reference (outside the grazing band).
     pub wrong_verdicts: u32,
@@ -53,7 +53,7 @@ pub struct MethodError {
 }
 
 /// The curve's point at one distance.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, ts_rs::TS)]
 pub struct PrecisionPoint {
     pub distance: f64,
     /// Rays outside the grazing band (the ones counted).

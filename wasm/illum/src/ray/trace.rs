@@ -491,7 +491,7 @@ impl<'w> Tracer<'w> {
     }
 
     /// The intensity of pixel `(x, y)` of a `width`-wide image: the mean over its samples.
-    fn pixel(&self, eye: &Eye, width: u32, x: u32, y: u32, work: &mut TraceWork) -> DVec3 {
+    pub fn pixel(&self, eye: &Eye, width: u32, x: u32, y: u32, work: &mut TraceWork) -> DVec3 {
         let mut cx = self.cx(width, x, y);
         let n = self.options.samples.clamp(1, MAX_SAMPLES);
         let mut sum = DVec3::ZERO;
@@ -563,7 +563,7 @@ impl<'w> Tracer<'w> {
 /// The rows `rows` of a `width × height` frame with one value `pixel(x, y, work)` per `block ×
 /// block` pixels (of its middle pixel), filled into the block; a block's work counts in the band
 /// holding its first row, so the work of the bands adds up to the frame's.
-pub(super) fn blocks(
+pub fn blocks(
     width: u32,
     height: u32,
     rows: Rows,

@@ -154,6 +154,116 @@ impl RayNode {
     }
 }
 
+/// One step of slide "Ray-Tracing: Basic Algorithm" for one pixel, in the slide's order: the
+/// ray and its closest intersection (1), a shadow feeler per light (2), the reflected ray (3)
+/// and the transparency ray (4) — each a whole recursive run of the same steps — and the sum
+/// `I = I_d + k_r·X_r + k_t·X_t` once a node's children are done.
+#[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
+#[serde(tag = "step", rename_all = "snake_case")]
+pub enum AlgorithmStep {
+    /// 1. Trace the ray of `node`, find its closest intersection (`hit` false: it leaves).
+    Ray {
+        node: u32,
+        kind: RayKind,
+        depth: u32,
+        hit: bool,
+    },
+    /// 2. The shadow feeler of `node` towards scene light `light`; `shading += term`.
+    Feeler {
+        node: u32,
+        light: u32,
+        blocked: bool,
+        term: [f64; 3],
+        shading: [f64; 3],
+    },
+    /// 3. The surface reflects: the secondary ray `child`, or why it was not traced.
+    Reflection {
+        node: u32,
+        k_r: [f64; 3],
+        child: Option<u32>,
+        stopped: Option<String>,
+    },
+    /// 4. The surface is transparent: the secondary ray `child` (along the mirror direction
+    ///    at total internal reflection), or why it was not traced.
+    Transparency {
+        node: u32,
+        k_t: [f64; 3],
+        total_internal_reflection: bool,
+        child: Option<u32>,
+        stopped: Option<String>,
+    },
+    /// The node's light: `I = I_d + k_r·X_r + k_t·X_t` (fogged).
+    Sum {
+        node: u32,
+        local: [f64; 3],
+        radiance: [f64; 3],
+    },
+}
+
+/// The algorithm's steps for the tree rooted at `node`, in the slide's order.
+pub fn algorithm_steps(node: &RayNode) -> Vec<AlgorithmStep> {
+    let mut out = vec![AlgorithmStep::Ray {
+        node: node.id,
+        kind: node.kind,
+        depth: node.depth,
+        hit: node.hit.is_some(),
+    }];
+    if node.hit.is_some() {
+        let mut shading: [f64; 3] = std::array::from_fn(|c| {
+            node.local[c] - node.lights.iter().map(|l| l.term[c]).sum::<f64>()
+        });
+        for l in &node.lights {
+            shading = std::array::from_fn(|c| shading[c] + l.term[c]);
+            out.push(AlgorithmStep::Feeler {
+                node: node.id,
+                light: l.light,
+                blocked: l.feelers > 0 && l.blocked == l.feelers,
+                term: l.term,
+                shading,
+            });
+        }
+        for (kind, k) in [
+            (RayKind::Reflected, node.k_r),
+            (RayKind::Transmitted, node.k_t),
+        ] {
+            let child = node.children.iter().find(|c| c.kind == kind);
+            let stopped = node
+                .stopped
+                .iter()
+                .find(|s| s.kind == kind)
+                .map(|s| s.reason.clone());
+            if child.is_none() && stopped.is_none() {
+                continue;
+            }
+            let id = child.map(|c| c.id);
+            out.push(match kind {
+                RayKind::Reflected => AlgorithmStep::Reflection {
+                    node: node.id,
+                    k_r: k,
+                    child: id,
+                    stopped,
+                },
+                _ => AlgorithmStep::Transparency {
+                    node: node.id,
+                    k_t: k,
+                    total_internal_reflection: node.total_internal_reflection,
+                    child: id,
+                    stopped,
+                },
+            });
+            if let Some(c) = child {
+                out.extend(algorithm_steps(c));
+            }
+        }
+    }
+    out.push(AlgorithmStep::Sum {
+        node: node.id,
+        local: node.local,
+        radiance: node.radiance,
+    });
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -175,5 +285,19 @@ mod tests {
         let sum: f64 = root.nodes().iter().map(|n| n.contribution[0]).sum();
         assert!((sum - 0.8).abs() < 1e-15, "{sum}");
         assert_eq!((next, root.children[0].id), (2, 1));
+        let steps = algorithm_steps(&root);
+        // Ray, (no lights), sum for the miss-free root without a hit: its hit is None here.
+        assert!(matches!(
+            steps[0],
+            AlgorithmStep::Ray {
+                node: 0,
+                hit: false,
+                ..
+            }
+        ));
+        assert!(matches!(
+            steps.last(),
+            Some(AlgorithmStep::Sum { node: 0, .. })
+        ));
     }
 }

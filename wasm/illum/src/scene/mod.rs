@@ -17,6 +17,7 @@ pub mod lambert_sphere;
 pub mod object;
 pub mod plan;
 pub mod polygon;
+pub mod presets;
 
 pub use object::{Normals, Object};
 pub use plan::{plan, Plan};

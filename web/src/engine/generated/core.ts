@@ -18,9 +18,18 @@ export type Material = { ka: Rgb, kd: Rgb, ks: Rgb, ns: number, kr: Rgb, kt: Rgb
  * A medium whose Fresnel reflectance `W(θ)` replaces `k_s` (slide "Fresnel Specular
  * Reflection Coefficient"); `none` keeps the constant `k_s`.
  */
-fresnel: Medium, };
+fresnel: Medium, 
+/**
+ * A solid checkerboard of two diffuse colours (`kd` and the checker's), for the ray
+ * tracer's checkered floor; `null` for none. The polygon renderer draws `kd` throughout.
+ */
+checker: Checker | null, };
 
 export type Specular = "blinn" | "phong";
+
+export type Medium = "none" | "glass" | "water" | "diamond" | "gold" | "silver" | "aluminium" | "copper";
+
+export type Checker = { kd: Rgb, size: number, };
 
 export type Light = { "type": "directional", direction: [number, number, number], intensity: Rgb, } | { "type": "point", position: [number, number, number], intensity: Rgb, attenuation: Attenuation, } | { "type": "spot", position: [number, number, number], direction: [number, number, number], intensity: Rgb, 
 /**
@@ -31,6 +40,10 @@ exponent: number,
  * Half-angle of the cone in degrees.
  */
 cutoff_deg: number, attenuation: Attenuation, } | { "type": "area", corner: [number, number, number], u: [number, number, number], v: [number, number, number], intensity: Rgb, samples: number, sampling: Sampling, };
+
+export type Attenuation = [number, number, number];
+
+export type Sampling = "stratified" | "random" | "regular";
 
 export type Camera = { position: [number, number, number], look_at: [number, number, number], up: [number, number, number], fov_deg: number, near: number, };
 
@@ -260,6 +273,10 @@ export type Object = { "type": "sphere", center: [number, number, number], radiu
 
 export type Normals = "surface" | "averaged";
 
+export type Fog = { colour: Rgb, density: number, };
+
+export type Tone = "clamp" | "reinhard";
+
 export type MeshKind = "teapot" | "sphere" | "cylinder";
 
 export type Framing = "square" | "wide";
@@ -418,3 +435,563 @@ point: [number, number, number] | null, normal: [number, number, number] | null,
 export type TessellationRequest = { scene: PolygonScene, };
 
 export type MeshData = { positions: Array<number>, normals: Array<number>, indices: Array<number>, };
+
+export type Counts = { 
+/**
+ * Ray-sphere tests (objects, not bounding spheres).
+ */
+sphere: number, 
+/**
+ * Ray-plane solutions `s = −(D + N·P_0)/(N·u)` (planes, and polygons past the front-face
+ * selection).
+ */
+plane: number, 
+/**
+ * Inside-outside tests of a plane hit against a polygon's edges.
+ */
+inside_outside: number, 
+/**
+ * Ray-triangle tests (watertight or Möller–Trumbore).
+ */
+triangle: number, 
+/**
+ * Slab tests against axis-aligned boxes (objects and bounding boxes).
+ */
+aabb: number, 
+/**
+ * Bounding-sphere tests.
+ */
+bounding_sphere: number, 
+/**
+ * Ray-quadric solutions.
+ */
+quadric: number, 
+/**
+ * CSG operator nodes whose interval lists were combined.
+ */
+csg_node: number, 
+/**
+ * Bézier patches searched.
+ */
+patch: number, 
+/**
+ * Bounding-box tests of (sub-)patches during the patch search.
+ */
+patch_box: number, 
+/**
+ * Newton iterations on patches.
+ */
+newton_iteration: number, 
+/**
+ * Newton starts that did not converge inside their sub-patch and were subdivided instead.
+ */
+newton_fallback: number, 
+/**
+ * Faces or triangles not tested because the ray missed the bounding sphere.
+ */
+saved_by_bounding_sphere: number, 
+/**
+ * Faces not tested because they face away from the ray (`u·N ≥ 0`).
+ */
+saved_by_front_face: number, 
+/**
+ * Sub-trees, patches or triangles not tested because the ray missed their bounding box.
+ */
+saved_by_bounding_box: number, 
+/**
+ * CSG right operands not evaluated because the left one already decided the result (an
+ * empty left side of an intersection or a difference).
+ */
+saved_by_csg_short_circuit: number, };
+
+export type TraceOptions = { 
+/**
+ * Deepest secondary ray (0: primary rays only).
+ */
+max_depth: number, 
+/**
+ * Secondary rays whose weight is below this in every channel are not traced.
+ */
+cutoff: number, shadows: boolean, reflection: boolean, refraction: boolean, 
+/**
+ * Split the transmitted light by the exact Fresnel reflectance at `η`.
+ */
+fresnel: boolean, 
+/**
+ * n for n × n samples per pixel (1: through the pixel centre).
+ */
+samples: number, sampling: Supersampling, seed: number, 
+/**
+ * Progressive frames: one traced sample per `block × block` pixels.
+ */
+block: number, 
+/**
+ * What a ray that hits nothing brings (without fog).
+ */
+background: Rgb, };
+
+export type TraceWork = { 
+/**
+ * Rays by kind (shadow: feelers, including the whole-light test's corner feelers).
+ */
+primary: number, shadow: number, reflection: number, refraction: number, 
+/**
+ * Secondary rays not traced: weight below the cutoff, or past the depth limit.
+ */
+cut_off: number, depth_limited: number, total_internal_reflections: number, 
+/**
+ * Light samples evaluated, and area-light feelers saved by a whole-light verdict.
+ */
+light_samples: number, feelers_saved: number, 
+/**
+ * Pixels with a channel above 1 (clipped unless the tone mapping keeps them).
+ */
+clipped_pixels: number, 
+/**
+ * Ray-sphere tests (objects, not bounding spheres).
+ */
+sphere: number, 
+/**
+ * Ray-plane solutions `s = −(D + N·P_0)/(N·u)` (planes, and polygons past the front-face
+ * selection).
+ */
+plane: number, 
+/**
+ * Inside-outside tests of a plane hit against a polygon's edges.
+ */
+inside_outside: number, 
+/**
+ * Ray-triangle tests (watertight or Möller–Trumbore).
+ */
+triangle: number, 
+/**
+ * Slab tests against axis-aligned boxes (objects and bounding boxes).
+ */
+aabb: number, 
+/**
+ * Bounding-sphere tests.
+ */
+bounding_sphere: number, 
+/**
+ * Ray-quadric solutions.
+ */
+quadric: number, 
+/**
+ * CSG operator nodes whose interval lists were combined.
+ */
+csg_node: number, 
+/**
+ * Bézier patches searched.
+ */
+patch: number, 
+/**
+ * Bounding-box tests of (sub-)patches during the patch search.
+ */
+patch_box: number, 
+/**
+ * Newton iterations on patches.
+ */
+newton_iteration: number, 
+/**
+ * Newton starts that did not converge inside their sub-patch and were subdivided instead.
+ */
+newton_fallback: number, 
+/**
+ * Faces or triangles not tested because the ray missed the bounding sphere.
+ */
+saved_by_bounding_sphere: number, 
+/**
+ * Faces not tested because they face away from the ray (`u·N ≥ 0`).
+ */
+saved_by_front_face: number, 
+/**
+ * Sub-trees, patches or triangles not tested because the ray missed their bounding box.
+ */
+saved_by_bounding_box: number, 
+/**
+ * CSG right operands not evaluated because the left one already decided the result (an
+ * empty left side of an intersection or a difference).
+ */
+saved_by_csg_short_circuit: number, };
+
+export type Supersampling = "regular" | "jittered";
+
+export type Normalised = { material: string, 
+/**
+ * The largest per-channel sum before scaling.
+ */
+sum: number, };
+
+export type Feeler = { 
+/**
+ * The feeler's start (`P` moved off the surface).
+ */
+origin: [number, number, number], 
+/**
+ * The light's position (or, for a directional light, a point far along `L`).
+ */
+target: [number, number, number], blocked: boolean, 
+/**
+ * The first object hit with `0 < s < 1`, and its `s`.
+ */
+blocker: number | null, s: number | null, };
+
+export type RayKind = "primary" | "reflected" | "transmitted";
+
+export type NodeHit = { 
+/**
+ * Index into the scene's objects.
+ */
+object: number, material: string, t: number, point: [number, number, number], 
+/**
+ * The unit normal, turned to face the incoming ray (the `N` of the slides).
+ */
+normal: [number, number, number], 
+/**
+ * The ray arrived on the surface's outer side.
+ */
+front: boolean, 
+/**
+ * The refractive indices the ray goes from and into, when the surface transmits.
+ */
+eta: [number, number] | null, };
+
+export type LightSeen = { 
+/**
+ * Index into the scene's lights.
+ */
+light: number, 
+/**
+ * The light's diffuse and specular term at this point (0 where shadowed).
+ */
+term: [number, number, number], 
+/**
+ * Light samples evaluated (n² for an area light).
+ */
+samples: number, 
+/**
+ * Feelers cast, and how many of them were blocked.
+ */
+feelers: number, blocked: number, 
+/**
+ * The feelers themselves (at most [`MAX_FEELERS_SHOWN`]).
+ */
+shown: Array<Feeler>, 
+/**
+ * Why no feeler was cast, or why the feelers were left out, when so.
+ */
+note: string | null, };
+
+export type Stopped = { kind: RayKind, reason: string, };
+
+export type RayNode = { 
+/**
+ * Pre-order index in the tree (the root is 0).
+ */
+id: number, kind: RayKind, 
+/**
+ * 0 for the primary ray, one more per reflection or transmission.
+ */
+depth: number, origin: [number, number, number], 
+/**
+ * Unit direction `u`.
+ */
+direction: [number, number, number], 
+/**
+ * The product of the coefficients (`k_r` or `k_t` per level) from the pixel to this ray.
+ */
+weight: [number, number, number], hit: NodeHit | null, 
+/**
+ * `I_d` at the hit (ambient plus every light's term), or the background for a miss.
+ */
+local: [number, number, number], lights: Array<LightSeen>, 
+/**
+ * The coefficients its children were weighted with at this hit (after Fresnel and total
+ * internal reflection).
+ */
+k_r: [number, number, number], k_t: [number, number, number], 
+/**
+ * No refracted ray exists: the transmitted child runs along the mirror direction.
+ */
+total_internal_reflection: boolean, 
+/**
+ * The fog factor `f` over this ray's length (1 without fog).
+ */
+fog: number, 
+/**
+ * The light this ray brings back: `I = I_d + k_r·X_r + k_t·X_t`, fogged.
+ */
+radiance: [number, number, number], 
+/**
+ * This node's share of the pixel (see the module comment).
+ */
+contribution: [number, number, number], stopped: Array<Stopped>, children: Array<RayNode>, };
+
+export type AlgorithmStep = { "step": "ray", node: number, kind: RayKind, depth: number, hit: boolean, } | { "step": "feeler", node: number, light: number, blocked: boolean, term: [number, number, number], shading: [number, number, number], } | { "step": "reflection", node: number, k_r: [number, number, number], child: number | null, stopped: string | null, } | { "step": "transparency", node: number, k_t: [number, number, number], total_internal_reflection: boolean, child: number | null, stopped: string | null, } | { "step": "sum", node: number, local: [number, number, number], radiance: [number, number, number], };
+
+export type SideView = { 
+/**
+ * The view plane: its origin (the eye) and its unit axes in world coordinates.
+ */
+origin: [number, number, number], across: [number, number, number], up: [number, number, number], shapes: Array<SideShape>, lights: Array<SideLight>, rays: Array<SideRay>, feelers: Array<SideFeeler>, 
+/**
+ * `[x_min, y_min, x_max, y_max]` of everything drawn.
+ */
+bounds: [number, number, number, number], };
+
+export type SideShape = { object: number, 
+/**
+ * A circle (`radius > 0`) or else the outline.
+ */
+centre: [number, number], radius: number, outline: Array<[number, number]>, };
+
+export type SideLight = { light: number, at: [number, number] | null, outline: Array<[number, number]>, direction: [number, number] | null, };
+
+export type SideRay = { node: number, kind: RayKind, from: [number, number], to: [number, number], hit: boolean, };
+
+export type SideFeeler = { node: number, light: number, from: [number, number], to: [number, number], blocked: boolean, };
+
+export type DiagramSlide = "diffuse" | "shadow" | "shading" | "reflection" | "reflection_ray" | "transparency" | "transparency_ray";
+
+export type DiagramRequest = { slide: DiagramSlide, eye: [number, number] | null, aim: [number, number] | null, light: [number, number] | null, 
+/**
+ * The glass ball's refractive index.
+ */
+eta: number, };
+
+export type DiagramShape = { 
+/**
+ * `floor`, `opaque` or `glass`.
+ */
+role: string, 
+/**
+ * A circle's centre and radius, or for the floor its two ends and radius 0.
+ */
+centre: [number, number], radius: number, ends: [[number, number], [number, number]] | null, };
+
+export type Occluded = { object: number, s_in: number, s_out: number, };
+
+export type DiagramHit = { 
+/**
+ * The tree node whose ray hit here.
+ */
+node: number, point: [number, number], 
+/**
+ * Unit vectors: the normal facing the ray, towards the ray's origin, towards the light,
+ * halfway, the mirror direction `R = u − 2(u·N)N` and the transmitted `T` if any.
+ */
+n: [number, number], v: [number, number], l: [number, number], h: [number, number] | null, r: [number, number], t: [number, number] | null, 
+/**
+ * Angle of incidence (between N and V), of reflection (N, R) and of refraction, degrees.
+ */
+theta_i: number, theta_reflect: number, theta_t: number | null, 
+/**
+ * The indices `η_i`, `η_r` at a transparent surface, its critical angle when the ray leaves
+ * the denser medium, and whether this ray is past it.
+ */
+eta: [number, number] | null, critical: number | null, total_internal_reflection: boolean, 
+/**
+ * The shadow feeler to the light and where it runs inside objects; the light counts only
+ * if no range lies in `0 < s < 1`.
+ */
+feeler: [[number, number], [number, number]], occluded: Array<Occluded>, light_visible: boolean, 
+/**
+ * The local terms (grey): `k_a I_a`, `k_d (N·L)`, `k_s (H·N)^{n_s}` (0 where shadowed),
+ * and the dot products they use.
+ */
+ambient: number, diffuse: number, specular: number, n_dot_l: number, h_dot_n: number, };
+
+export type Diagram = { slide: DiagramSlide, eye: [number, number], aim: [number, number], light: [number, number], shapes: Array<DiagramShape>, 
+/**
+ * The materials' coefficients of the glass ball, the opaque ball and the floor, in the
+ * order of `shapes`: `[k_a, k_d, k_s, n_s, k_r, k_t]`.
+ */
+coefficients: Array<[number, number, number, number, number, number]>, tree: RayNode, hits: Array<DiagramHit>, 
+/**
+ * The box `[x_min, z_min, x_max, z_max]` worth showing.
+ */
+bounds: [number, number, number, number], };
+
+export type FillRule = "even_odd" | "non_zero";
+
+export type PolygonStep = { "kind": "front_face", n_dot_u: number, kept: boolean, } | { "kind": "plane", numerator: number, n_dot_u: number, s: number | null, point: [number, number, number] | null, 
+/**
+ * Whether `s` lies in the ray's open interval.
+ */
+in_range: boolean, } | { "kind": "project", dropped_axis: number, point: [number, number], } | { "kind": "edge", edge: number, from: [number, number], to: [number, number], 
+/**
+ * One endpoint strictly above the point, the other at or below (half-open rule).
+ */
+straddles: boolean, 
+/**
+ * `(upper − lower) × (p − lower)`: > 0 puts the crossing right of the point, 0 on it.
+ */
+orientation: number | null, 
+/**
+ * Where the edge crosses the test ray's line (for drawing).
+ */
+crossing_x: number | null, crosses: boolean, 
+/**
+ * The point lies exactly on this edge (orientation 0 while straddling).
+ */
+on_edge: boolean, 
+/**
+ * +1 for an upward edge, −1 downward, 0 when it does not cross.
+ */
+direction: number, crossings: number, winding: number, } | { "kind": "verdict", rule: FillRule, crossings: number, winding: number, inside: boolean, crossed: Array<number>, };
+
+export type LeakMesh = "tetrahedron" | "cube" | "icosphere";
+
+export type LeakPrecision = "f32" | "f64";
+
+export type LeakParams = { mesh: LeakMesh, precision: LeakPrecision, 
+/**
+ * Points aimed at per edge, besides its midpoint, `[0, 64]`.
+ */
+points_per_edge: number, 
+/**
+ * Rays per aimed point (different jittered origins), `[1, 16]`.
+ */
+rays_per_point: number, seed: number, };
+
+export type Crossings = { 
+/**
+ * Rays crossing fewer than twice.
+ */
+leaks: number, 
+/**
+ * Rays crossing more than twice.
+ */
+double_hits: number, };
+
+export type FailedRay = { origin: [number, number, number], direction: [number, number, number], 
+/**
+ * How many triangles the test hit (2 is right).
+ */
+crossings: number, };
+
+export type LeakReport = { rays: number, triangles: number, watertight: Crossings, moller_trumbore: Crossings, 
+/**
+ * Up to 16 rays Möller–Trumbore got wrong.
+ */
+moller_trumbore_failures: Array<FailedRay>, };
+
+export type PrecisionParams = { 
+/**
+ * The sphere's radius `r`, in `[10⁻³, 10³]`.
+ */
+radius: number, 
+/**
+ * The distances `D` from the ray origin to the centre, each in `[2r, 10⁸]`, at most 64.
+ */
+distances: Array<number>, 
+/**
+ * Rays per distance, `[1, 100000]`.
+ */
+rays: number, seed: number, };
+
+export type MethodError = { 
+/**
+ * Rays whose hit-or-miss verdict differs from the reference (outside the grazing band).
+ */
+wrong_verdicts: number, 
+/**
+ * Largest `|t − t_ref| / t_ref` of the near root over the rays both hit.
+ */
+max_relative_error: number, 
+/**
+ * The RMS of the same.
+ */
+rms_relative_error: number, };
+
+export type PrecisionPoint = { distance: number, 
+/**
+ * Rays outside the grazing band (the ones counted).
+ */
+rays: number, naive: MethodError, stable: MethodError, };
+
+export type RayTrace = { scene: Scene, options: TraceOptions, };
+
+export type RayTraceStats = { objects: number, lights: number, 
+/**
+ * n of the n × n samples per pixel, and the progressive block side.
+ */
+samples: number, block: number, work: TraceWork, skipped: Array<Skipped>, 
+/**
+ * Materials whose `k_d + k_r + k_t` exceeded 1 and were scaled to 1.
+ */
+normalised: Array<Normalised>, };
+
+export type GlobalIllumination = { scene: Scene, options: TraceOptions, paths: number, 
+/**
+ * A difference of `1/gain` shows at full colour.
+ */
+gain: number, };
+
+export type GlobalWork = { whitted_rays: number, whitted_shadow: number, paths: number, 
+/**
+ * Bounces of the paths (diffuse and mirror reflections, transmissions).
+ */
+path_bounces: number, path_shadow: number, };
+
+export type GlobalStats = { paths: number, work: GlobalWork, skipped: Array<Skipped>, };
+
+export type RayTreeRequest = { scene: Scene, options: TraceOptions, width: number, height: number, x: number, y: number, };
+
+export type RayTreeAnswer = { pixel: [number, number], tree: RayNode, steps: Array<AlgorithmStep>, side: SideView, nodes: number, depth: number, work: TraceWork, };
+
+export type LightDrag = { scene: Scene, width: number, height: number, x: number, y: number, light: number, };
+
+export type LightMoved = { light: Light | null, point: [number, number, number] | null, };
+
+export type SurfaceKind = "lens" | "dice" | "ellipsoid" | "paraboloid" | "hyperboloid" | "teapot";
+
+export type Surfaces = { surface: SurfaceKind, 
+/**
+ * The patch root finder's tolerance (the teapot), a fraction of the patch size.
+ */
+tolerance: number, options: TraceOptions, };
+
+export type SurfacesStats = { surface: SurfaceKind, 
+/**
+ * What the heat map counts: Newton iterations (teapot) or intersection tests.
+ */
+heat: string, 
+/**
+ * The count that shows white (the same in every band: a fixed scale).
+ */
+heat_max: number, work: TraceWork, skipped: Array<Skipped>, };
+
+export type PolyhedronKind = "cube" | "dodecahedron";
+
+export type PolyhedronScene = { shape: PolyhedronKind, 
+/**
+ * Reject rays that miss the bounding sphere before any face is tested (slide 59).
+ */
+bounding_sphere: boolean, 
+/**
+ * Test only faces with `u·N < 0` (slide 60).
+ */
+front_faces: boolean, };
+
+export type PolyhedronStats = { faces: number, work: TraceWork, skipped: Array<Skipped>, };
+
+export type PrecisionImage = { radius: number, distance: number, };
+
+export type PrecisionWork = { naive_wrong_verdicts: number, stable_wrong_verdicts: number, 
+/**
+ * Pixels whose shade differs from the reference's by more than 1/64.
+ */
+naive_speckles: number, stable_speckles: number, };
+
+export type PrecisionStats = { work: PrecisionWork, };
+
+export type InsideOutsideRequest = { point: [number, number], rule: FillRule, polygon: Array<[number, number]>, };
+
+export type InsideOutside = { 
+/**
+ * The polygon and the point in the projection the test works in.
+ */
+polygon: Array<[number, number]>, point: [number, number], steps: Array<PolygonStep>, inside: boolean, };
+
+export type LeakView = { report: LeakReport, edges: Array<[[number, number], [number, number]]>, failures: Array<[number, number]>, };
