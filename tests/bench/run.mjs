@@ -1,21 +1,27 @@
-// npm run bench: frame times in Debian's chromium against the production build, with the peer a
+// npm run bench: frame times in Debian's chromium against the production build, with the peers a
 // user would pick instead measured in the same run (three.js drawing the same teapot on
-// Chromium's SwiftShader WebGL). Prints median, min and max over many frames; with --json, the
-// last line is one JSON object holding every figure printed. Nothing is asserted: these are
-// measurements, not tests.
+// Chromium's SwiftShader WebGL; three-mesh-bvh casting the same rays into the same bunny).
+// Prints median, min and max over many frames; with --json, the last line is one JSON object
+// holding every figure printed. Nothing is asserted: these are measurements, not tests.
 import { chromium } from '@playwright/test';
 import { spawn } from 'node:child_process';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
+import { memoryStress } from './memory.mjs';
 
 const FRAMES = Number(process.env.BENCH_FRAMES ?? 120);
+// BENCH_ONLY=raycast,teapot runs only those sections (navigation, lambert, teapot, compare, raycast, memory).
+const ONLY = process.env.BENCH_ONLY?.split(',');
+const want = (section) => !ONLY || ONLY.includes(section);
 const JSON_OUT = process.argv.includes('--json');
-const port = 4174;
+const port = Number(process.env.BENCH_PORT ?? 4174);
 const mount = '/bench/';
 const server = spawn(process.execPath, ['tests/serve.mjs', String(port), mount], { stdio: ['ignore', 'pipe', 'inherit'] });
 await new Promise((resolve) => server.stdout.once('data', resolve));
 const base = `http://127.0.0.1:${port}${mount}`;
 const threeDir = fileURLToPath(new URL('../../node_modules/three/build/', import.meta.url));
+const bvhDir = fileURLToPath(new URL('../../node_modules/three-mesh-bvh/build/', import.meta.url));
+const data = (f) => JSON.parse(readFileSync(fileURLToPath(new URL(`../../wasm/illum/data/${f}`, import.meta.url)), 'utf8'));
 
 const browser = await chromium.launch({
   executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
@@ -39,6 +45,11 @@ async function openPage(hash) {
     const file = new URL(route.request().url()).pathname.split('/').pop();
     route.fulfill({ contentType: 'text/javascript', body: readFileSync(threeDir + file) });
   });
+  // three-mesh-bvh imports the bare specifier 'three': point it at the module served above.
+  await page.route(`${base}three-mesh-bvh/**`, (route) => {
+    const body = readFileSync(bvhDir + 'index.module.js', 'utf8').replace(/from 'three'/g, `from '${base}three/three.module.js'`);
+    route.fulfill({ contentType: 'text/javascript', body });
+  });
   await page.goto(`${base}${hash}`);
   await page.waitForFunction(() => window.illum?.engine);
   return page;
@@ -47,21 +58,23 @@ async function openPage(hash) {
 try {
   // 1. Navigation to first widget ready, on a fresh page each time (cold start: deck, wasm, worker).
   const ready = [];
-  for (let i = 0; i < 5; i++) {
+  for (let i = 0; i < (want('navigation') ? 5 : 0); i++) {
     const page = await openPage('#/10');
     await page.waitForFunction(() => document.querySelector('[data-widget=lambert-sphere]')?.getAttribute('data-ready') === 'true');
     ready.push(Number(await page.locator('[data-widget=lambert-sphere]').getAttribute('data-first-ready-ms')));
     await page.close();
   }
-  figures.navigation_to_first_widget_ready = summary(ready);
-  say(`navigation → first widget ready: ${fmt(figures.navigation_to_first_widget_ready)} page loads`);
+  if (want('navigation')) {
+    figures.navigation_to_first_widget_ready = summary(ready);
+    say(`navigation → first widget ready: ${fmt(figures.navigation_to_first_widget_ready)} page loads`);
+  }
 
   // 2. The lambert sphere while a slider moves: each step waits for its frame at the chosen
   //    quality (with more than one sample the widget shows a 1-sample preview first).
   const page = await openPage('#/1');
   figures.workers = await page.evaluate(() => window.illum.engine.size);
   figures.lambert_sphere_512 = {};
-  for (const samples of [1, 2, 4]) {
+  for (const samples of want('lambert') ? [1, 2, 4] : []) {
     const state = encodeURIComponent(JSON.stringify({ samples }));
     await page.goto(`${base}#/10?lambert-sphere=${state}`);
     await page.waitForFunction(() => document.querySelector('[data-widget=lambert-sphere]')?.getAttribute('data-ready') === 'true');
@@ -98,6 +111,7 @@ try {
   //    waits for the GPU to finish).
   await page.goto(`${base}#/1`);
   await page.waitForFunction(() => window.illum?.engine);
+  if (want('teapot')) {
   const teapot = await page.evaluate(async ({ frames, base }) => {
     const engine = window.illum.engine;
     const params = (a) => ({
@@ -181,7 +195,10 @@ try {
       : `three.js MeshPhongMaterial, same mesh, on ${teapot.peer.renderer}: frame ${fmt(peer)} frames → ours/peer = ${figures.teapot_phong_512.ratio_to_swiftshader}`,
   );
 
+  }
+
   // 4. The shading-compare request (reference + flat, Gouraud, Phong with difference images).
+  if (want('compare')) {
   const compare = await page.evaluate(async ({ frames }) => {
     const out = [];
     for (let i = 0; i < frames + 5; i++) {
@@ -196,6 +213,195 @@ try {
   }, { frames: Math.max(20, FRAMES / 4) });
   figures.shading_compare_teapot_256 = summary(compare);
   say(`shading-compare teapot 256×256 (exact + 3 methods, 6 images): ${fmt(figures.shading_compare_teapot_256)} requests`);
+  }
+
+  // 5. Ray casting: the Stanford bunny under the exact 512×512 primary rays of raydef.json, by
+  //    the raycast scene (BVH) with one worker and with the pool's bands on every worker
+  //    (frame = request → pixels back), then three-mesh-bvh's raycastFirst on the same mesh
+  //    (float32 positions) and the same rays (the definition's float64 formula), both faces.
+  if (want('raycast')) {
+  const raydef = data('raydef.json');
+  const bunny = data('bunny.json');
+  const cast = await page.evaluate(async ({ frames, base, raydef, bunny }) => {
+    const engine = window.illum.engine;
+    const [w, h] = [raydef.width, raydef.height];
+    async function ours(bands) {
+      const frame = [], core = [];
+      let last = null;
+      for (let i = 0; i < frames + 3; i++) {
+        const t0 = performance.now();
+        last = await engine.render('bench-raycast', 'raycast', {}, w, h, { bands });
+        if (i >= 3) (frame.push(performance.now() - t0), core.push(last.coreMs));
+      }
+      return { frame, core, hits: last.stats.work.hits, tests: last.stats.work.tests, structure: last.stats.structure, bands: last.bands };
+    }
+    const one = await ours(1);
+    const all = await ours('auto');
+    const peer = { frame: [], hits: 0, build_ms: null, error: null };
+    try {
+      const THREE = await import(`${base}three/three.module.js`);
+      const { MeshBVH } = await import(`${base}three-mesh-bvh/index.module.js`);
+      const geometry = new THREE.BufferGeometry();
+      geometry.setAttribute('position', new THREE.BufferAttribute(new Float32Array(bunny.positions), 3));
+      geometry.setIndex(bunny.indices);
+      const t0 = performance.now();
+      const bvh = new MeshBVH(geometry);
+      peer.build_ms = performance.now() - t0;
+      // The directions by the definition's float64 formula, computed once (not timed).
+      const c = raydef.camera;
+      const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
+      const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
+      const norm = (a) => { const l = Math.sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); return [a[0] / l, a[1] / l, a[2] / l]; };
+      const f = norm(sub(c.target, c.position)), r = norm(cross(f, c.up)), u = cross(r, f);
+      const t = Math.tan((c.vfov_deg * Math.PI) / 180 / 2);
+      const dirs = new Float64Array(w * h * 3);
+      for (let row = 0; row < h; row++) {
+        for (let col = 0; col < w; col++) {
+          const sx = (2 * (col + 0.5) / w - 1) * t * (w / h), sy = (1 - 2 * (row + 0.5) / h) * t;
+          const d = norm([0, 1, 2].map((i) => f[i] + sx * r[i] + sy * u[i]));
+          dirs.set(d, 3 * (row * w + col));
+        }
+      }
+      const ray = new THREE.Ray(new THREE.Vector3(...c.position), new THREE.Vector3());
+      for (let i = 0; i < Math.max(3, frames / 4) + 1; i++) {
+        let hits = 0;
+        const t1 = performance.now();
+        for (let k = 0; k < w * h; k++) {
+          ray.origin.set(c.position[0], c.position[1], c.position[2]);
+          ray.direction.set(dirs[3 * k], dirs[3 * k + 1], dirs[3 * k + 2]);
+          if (bvh.raycastFirst(ray, THREE.DoubleSide)) hits++;
+        }
+        if (i >= 1) peer.frame.push(performance.now() - t1);
+        peer.hits = hits;
+      }
+    } catch (e) {
+      peer.error = String(e);
+    }
+    return { one, all, peer, workers: engine.size };
+  }, { frames: Math.max(10, Math.round(FRAMES / 4)), base, raydef, bunny });
+  const rays = raydef.width * raydef.height;
+  const rate = (o) => (o ? Math.round(rays / (o.median_ms / 1000)) : null);
+  const best = (...o) => {
+    const [a, b, p] = o.map((x) => (x ? Math.round(rays / (x.min_ms / 1000)) : null));
+    const ratio = (x) => (x && p ? Math.round((x / p) * 100) / 100 : null);
+    return { best_one_worker_rays_per_second: a, best_all_workers_rays_per_second: b, best_three_mesh_bvh_rays_per_second: p, best_ratio_one_worker: ratio(a), best_ratio_all_workers: ratio(b) };
+  };
+  const [one, all, peerCast] = [summary(cast.one.frame), summary(cast.all.frame), summary(cast.peer.frame)];
+  figures.raycast = {
+    rays,
+    hits: cast.one.hits,
+    one_worker_rays_per_second: rate(one),
+    all_workers_rays_per_second: rate(all),
+    workers: cast.workers,
+    three_mesh_bvh_rays_per_second: rate(peerCast),
+    structure: cast.one.structure,
+    tests_per_ray: Math.round((cast.one.tests / rays) * 1000) / 1000,
+    one_worker_frame: one,
+    one_worker_core_rays_per_second: rate(summary(cast.one.core)),
+    all_workers_frame: all,
+    all_workers_bands: cast.all.bands,
+    three_mesh_bvh_frame: peerCast,
+    three_mesh_bvh_hits: cast.peer.hits,
+    three_mesh_bvh_build_ms: cast.peer.build_ms,
+    ratio_one_worker: rate(one) && rate(peerCast) ? Math.round((rate(one) / rate(peerCast)) * 100) / 100 : null,
+    ratio_all_workers: rate(all) && rate(peerCast) ? Math.round((rate(all) / rate(peerCast)) * 100) / 100 : null,
+    // On a shared machine the median carries other processes' load: the best frames too.
+    ...best(one, all, peerCast),
+  };
+  const m = (v) => (v ? (v / 1e6).toFixed(2) : '—');
+  say(`ray casting the bunny, ${rays} rays of raydef.json (${cast.one.hits} hits, ${cast.one.structure}): one worker ${m(rate(one))} Mrays/s (${fmt(one)} frames), ` +
+    `${cast.workers} workers in ${cast.all.bands} bands ${m(rate(all))} Mrays/s (${fmt(all)} frames)`);
+  say(
+    cast.peer.error
+      ? `three-mesh-bvh: could not run (${cast.peer.error})`
+      : `three-mesh-bvh raycastFirst, same mesh and rays (${cast.peer.hits} hits): ${m(rate(peerCast))} Mrays/s (${fmt(peerCast)} frames) → ours/peer = ` +
+          `${figures.raycast.ratio_one_worker}× with one worker, ${figures.raycast.ratio_all_workers}× with ${cast.workers}` +
+          ` (best frames: ${figures.raycast.best_ratio_one_worker}× and ${figures.raycast.best_ratio_all_workers}×)`,
+  );
+  }
+
+  // 5. Radiosity: the Cornell box at 1,029 and 4,116 elements (subdivisions 7 and 14 of its 21
+  //    patches), solved in one worker as the radiosity widgets solve it (the stepped solve, the
+  //    matrix kept for every solver of one geometry): form-factor and solve times per solver,
+  //    and progressive refinement to 1 % relative error against the direct solution.
+  await page.goto(`${base}#/1`);
+  await page.waitForFunction(() => window.illum?.engine);
+  figures.radiosity_cornell = await page.evaluate(async () => {
+    const engine = window.illum.engine;
+    const affinity = 'bench-radiosity';
+    const solve = async (problem) => {
+      const t0 = performance.now();
+      const p = await engine.stepped('bench-radiosity', 'radiosity-solve', { solve: problem, budget_ms: 500 }, affinity);
+      return { ...p.summary, wall_s: (performance.now() - t0) / 1e3 };
+    };
+    const r3 = (v) => Math.round(v * 1000) / 1000;
+    const out = {};
+    for (const subdivide of [7, 14]) {
+      const level = { elements: 0, form_factors_s: {}, solve_s: {}, iterations: {} };
+      const solvers = ['gauss-seidel', 'jacobi', 'progressive', ...(subdivide <= 7 ? ['direct'] : [])];
+      for (const solver of solvers) {
+        const s = await solve({ subdivide, solver });
+        level.elements = s.elements;
+        if (!s.form_factors_reused) level.form_factors_s.analytic = r3(s.form_factor_seconds);
+        level.solve_s[solver] = r3(s.solve_seconds);
+        level.iterations[solver] = s.iterations;
+      }
+      if (subdivide <= 7) {
+        const h = await solve({ subdivide, solver: 'gauss-seidel', form_factors: 'hemicube', resolution: 32 });
+        level.form_factors_s.hemicube_32 = r3(h.form_factor_seconds);
+      }
+      // Shooting with hemicube rows on demand: no matrix, every row computed when its patch shoots.
+      const p = await solve({ subdivide, solver: 'progressive', form_factors: 'hemicube', resolution: 32 });
+      level.solve_s['progressive-hemicube-on-demand'] = r3(p.solve_seconds);
+      level.iterations['progressive-hemicube-on-demand'] = p.iterations;
+      level.rows_computed = p.rows_used;
+      const st = await solve({ subdivide, solver: 'stochastic' });
+      level.solve_s.stochastic = r3(st.solve_seconds);
+      level.iterations.stochastic = st.iterations;
+      out[String(level.elements)] = level;
+    }
+    const hier = await solve({ solver: 'hierarchical' });
+    out.hierarchical = { leaves: hier.elements, links: hier.links, solve_s: r3(hier.solve_seconds), iterations: hier.iterations };
+    // Progressive refinement to 1 % at 1,029 elements: from the precomputed matrix (the solve
+    // alone) and with hemicube rows on demand (everything from the scene).
+    const toOnePercent = async (problem) => {
+      const t = await engine.trace('bench-radiosity', 'radiosity-steps', problem, affinity);
+      const hit = t.curve.find((p) => p.iterations > 0 && p.error <= 0.01);
+      return hit ? { seconds: r3(hit.seconds - t.offset_seconds), shots: hit.iterations, error: hit.error } : { seconds: null, shots: null, plateau: t.curve[t.curve.length - 1].error };
+    };
+    out.progressive_to_1_percent_1029 = {
+      from_matrix: await toOnePercent({ subdivide: 7, solver: 'progressive' }),
+      hemicube_rows_on_demand: await toOnePercent({ subdivide: 7, solver: 'progressive', form_factors: 'hemicube', resolution: 32 }),
+      goal_s: 1,
+    };
+    return out;
+  });
+  for (const [k, v] of Object.entries(figures.radiosity_cornell)) {
+    if (!('solve_s' in v) || !('form_factors_s' in v)) continue;
+    const solves = Object.entries(v.solve_s).map(([s, t]) => `${s} ${t} s (${v.iterations[s]} it.)`).join(', ');
+    const ff = Object.entries(v.form_factors_s).map(([m, t]) => `${m} ${t} s`).join(', ');
+    say(`radiosity, Cornell box ${k} elements: form factors ${ff}; solves ${solves}`);
+  }
+  const h = figures.radiosity_cornell.hierarchical;
+  say(`radiosity, hierarchical (ε = 0.02): ${h.leaves} leaves, ${h.links} links, ${h.solve_s} s`);
+  const pr = figures.radiosity_cornell.progressive_to_1_percent_1029;
+  const fmt1 = (x) => (x.seconds === null ? `not reached (plateau ${x.plateau})` : `${x.seconds} s, ${x.shots} shots`);
+  say(`radiosity, progressive refinement to 1 % at 1,029 elements: from the matrix ${fmt1(pr.from_matrix)}; with hemicube rows on demand ${fmt1(pr.hemicube_rows_on_demand)} (goal ≤ 1 s)`);
+
+  // Memory: 10,000 random parameter changes across the widgets of a slide; the JS heap after a
+  // collection and the workers' wasm memory, after a warm-up and at the end.
+  figures.memory = {};
+  for (const n of !want('memory') ? [] : (process.env.BENCH_MEMORY_SLIDES ?? '10,28').split(',').map(Number)) {
+    const p = await openPage(`#/${n}`);
+    const m = await memoryStress(p, { count: Number(process.env.BENCH_MEMORY_CHANGES ?? 10_000) });
+    await p.close();
+    figures.memory[`slide_${n}`] = m;
+    const mb = (b) => (b / 1048576).toFixed(2);
+    say(
+      `memory, slide #/${n}, ${m.changes} random changes: JS heap ${mb(m.js_heap_bytes_before)} → ${mb(m.js_heap_bytes_after)} MiB ` +
+        `(${m.js_heap_growth_pct >= 0 ? '+' : ''}${m.js_heap_growth_pct}%), wasm ${mb(m.wasm_bytes_before)} → ${mb(m.wasm_bytes_after)} MiB (+${m.wasm_growth_pct}%)`,
+    );
+  }
 } finally {
   await browser.close();
   server.kill();

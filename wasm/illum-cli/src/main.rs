@@ -8,7 +8,10 @@ mod formfactor;
 mod fresnel;
 mod gouraud;
 mod intersect;
+mod memory;
 mod radiosity;
+mod raybench;
+mod raydef;
 mod render;
 mod report;
 mod shade;
@@ -17,6 +20,9 @@ mod texmap;
 mod trace;
 
 use clap::{Parser, Subcommand};
+
+#[global_allocator]
+static ALLOCATOR: memory::ExitOnFailure = memory::ExitOnFailure;
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -54,6 +60,10 @@ enum Command {
     Intersect(intersect::Args),
     /// The closest hit of every ray of a rays file with a scene's objects.
     Cast(cast::Args),
+    /// Rays per second of casting a rays file into a scene (best of several runs).
+    Raybench(raybench::Args),
+    /// Write the bunny scene and the rays of raydef.json, the benchmark of ray casting.
+    Raydef(raydef::Args),
     /// Filter a minified texture (nearest, bilinear, mip-map, summed-area table or the exact
     /// reference) and report its RMSE against the exact area average and its time.
     Texfilter(texfilter::Args),
@@ -67,14 +77,23 @@ pub struct Output {
     pub text: String,
 }
 
+/// The message as one short line for stderr: its first line, at most 300 characters (an
+/// error about a megabyte-long argument stays readable).
+fn one_line(msg: &str) -> String {
+    const MAX: usize = 300;
+    let first = msg.lines().next().unwrap_or("error");
+    if first.chars().count() <= MAX {
+        first.to_string()
+    } else {
+        format!("{}…", first.chars().take(MAX).collect::<String>())
+    }
+}
+
 fn main() -> ExitCode {
     // A panic is a bug, but the user still gets one line and status 2, not a backtrace.
     std::panic::set_hook(Box::new(|info| {
         let msg = illum::error::panic_message(info);
-        eprintln!(
-            "illum: internal error: {}",
-            msg.lines().next().unwrap_or("")
-        );
+        eprintln!("illum: internal error: {}", one_line(&msg));
     }));
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
@@ -94,7 +113,7 @@ fn main() -> ExitCode {
                     line = format!("{line} {next}");
                 }
             }
-            eprintln!("illum: {}", line.trim_start_matches("error: "));
+            eprintln!("illum: {}", one_line(line.trim_start_matches("error: ")));
             return ExitCode::from(2);
         }
     };
@@ -110,6 +129,8 @@ fn main() -> ExitCode {
         Command::Radiosity(a) => a.json,
         Command::Intersect(a) => a.json(),
         Command::Cast(a) => a.json,
+        Command::Raybench(a) => a.json,
+        Command::Raydef(a) => a.json,
         Command::Texfilter(a) => a.json,
         Command::Texmap(a) => a.json(),
     };
@@ -125,20 +146,31 @@ fn main() -> ExitCode {
         Command::Radiosity(a) => radiosity::run(a),
         Command::Intersect(a) => intersect::run(a),
         Command::Cast(a) => cast::run(a),
+        Command::Raybench(a) => raybench::run(a),
+        Command::Raydef(a) => raydef::run(a),
         Command::Texfilter(a) => texfilter::run(a),
         Command::Texmap(a) => texmap::run(a),
     });
     match outcome {
         Ok(Ok(out)) => {
-            if json {
-                println!("{}", out.json);
+            use std::io::Write;
+            let mut stdout = std::io::stdout().lock();
+            let written = if json {
+                writeln!(stdout, "{}", out.json)
             } else {
-                print!("{}", out.text);
+                write!(stdout, "{}", out.text)
+            };
+            // A write that fails (a full disk, a closed pipe) is an error, never a success.
+            match written.and_then(|_| stdout.flush()) {
+                Ok(()) => ExitCode::SUCCESS,
+                Err(e) => {
+                    eprintln!("illum: could not write the output: {e}");
+                    ExitCode::from(2)
+                }
             }
-            ExitCode::SUCCESS
         }
         Ok(Err(msg)) => {
-            eprintln!("illum: {}", msg.lines().next().unwrap_or("error"));
+            eprintln!("illum: {}", one_line(&msg));
             ExitCode::from(2)
         }
         Err(_) => ExitCode::from(2),

@@ -5,8 +5,9 @@
 
 use illum::catalog::{self, catalog};
 use illum::raster::{gouraud, phong, profile};
+use illum::ray::accel::{compare, grid_trace, objects, octree, octree_view};
 use illum::ray::{diagram, leaks, polygon, primary, shadow, side_view, sphere_precision, tree};
-use illum::{image, light, measure, raster, ray, scene, shading, spec};
+use illum::{image, light, measure, radiosity, raster, ray, scene, shading, spec};
 use std::path::PathBuf;
 use ts_rs::{Config, TS};
 
@@ -26,19 +27,20 @@ fn typescript() -> String {
     let parts = decls![cfg;
         spec::Kind, spec::Field, spec::Variant,
         shading::Rgb, shading::Material, shading::Specular, shading::Medium, shading::Checker,
+        shading::ShadeWork,
         light::Light, light::Attenuation, light::Sampling,
         raster::Camera, raster::Shading, raster::Options, raster::Stats,
         gouraud::Vertex, gouraud::Evaluation, gouraud::Pixel, gouraud::EdgeTerms,
         gouraud::PixelTerms, gouraud::ScanlineTerms, gouraud::Trace, gouraud::Gouraud,
         phong::NormalVertex, phong::NormalPixel, phong::NormalScanline,
         profile::Kink, profile::Profile,
-        scene::Skipped, scene::Scene, scene::Object, scene::Normals, scene::Fog, image::Tone,
+        scene::Skipped, scene::Scene, scene::Object, scene::Normals, scene::Fog,
         scene::polygon::MeshKind, scene::polygon::Framing, scene::polygon::PolygonMaterial,
         scene::polygon::Illumination,
         scene::polygon::PolygonScene,
         scene::lambert_sphere::LambertSphere, scene::lambert_sphere::LambertWork,
         scene::lambert_sphere::LambertStats,
-        image::Rows,
+        image::Rows, image::Tone,
         measure::Point, measure::Curve, measure::Metric,
         catalog::Screen, catalog::CacheUse, catalog::ExperimentStep, catalog::ExperimentInfo,
         catalog::EntryInfo, catalog::Listing, catalog::PolygonStats, catalog::ShadingCompare,
@@ -66,6 +68,25 @@ fn typescript() -> String {
         catalog::PolyhedronKind, catalog::PolyhedronScene, catalog::PolyhedronStats,
         catalog::PrecisionImage, catalog::PrecisionWork, catalog::PrecisionStats,
         catalog::InsideOutsideRequest, catalog::InsideOutside, catalog::LeakView,
+        ray::accel::Structure, ray::accel::Choice, catalog::Pick, catalog::Raycast,
+        catalog::RaycastWork, catalog::RaycastStats, catalog::AccelCompare,
+        compare::Method, compare::MethodFigures, compare::CompareFigures,
+        grid_trace::GridCase, grid_trace::GridTraversalRequest, grid_trace::GridFace,
+        grid_trace::TrialPlane, grid_trace::GridStep, grid_trace::GridTraversal,
+        octree_view::OctreeViewRequest, octree::OctNode, octree::OctreeStats,
+        objects::Octahedron, octree_view::LeafVisit, octree_view::ViewHit,
+        octree_view::OctreeView,
+        radiosity::SolverKind, radiosity::form_factor::nusselt::Nusselt,
+        radiosity::form_factor::hemicube::HemicubeStats,
+        catalog::Problem, catalog::RadiosityScene, catalog::FormFactorKind, catalog::Orbit,
+        catalog::Interpolation, catalog::Shown, catalog::RadiosityView,
+        catalog::RadiositySceneStats, catalog::SolveRequest, catalog::SolveProgress,
+        catalog::SolveSummary, catalog::StepRecord, catalog::StepsTrace,
+        catalog::ConvergencePoint, catalog::HemicubeRequest, catalog::HemicubeStatsView,
+        catalog::FormFactorShare, catalog::MatrixRequest, catalog::MatrixStats,
+        catalog::FormFactorRequest, catalog::PlacedPatch, catalog::FormFactorAnswer,
+        catalog::MethodResult, catalog::PairGeometry, catalog::Polyline, catalog::PickRequest,
+        catalog::PickAnswer, catalog::LinksRequest, catalog::LinksAnswer, catalog::LinkLine,
     ];
     let mut out = String::from(
         "// Generated from the Rust types of the core by `cargo test -p illum --test generated`\n\

@@ -7,16 +7,26 @@
 //! Requests run in a [`Session`], which keeps what is expensive to build (meshes, experiment
 //! references) between requests, so dragging a light does not rebuild the teapot.
 
+mod accel;
 mod intersect;
+mod radiosity;
 mod scenes;
 mod session;
 mod trace;
 mod traces;
 
+pub use accel::{AccelCompare, Pick, Raycast, RaycastStats, RaycastWork};
 pub use intersect::{
     InsideOutside, InsideOutsideRequest, LeakView, PolyhedronKind, PolyhedronScene,
     PolyhedronStats, PrecisionImage, PrecisionStats, PrecisionWork, SurfaceKind, Surfaces,
     SurfacesStats,
+};
+pub use radiosity::{
+    ConvergencePoint, FormFactorAnswer, FormFactorKind, FormFactorRequest, FormFactorShare,
+    HemicubeRequest, HemicubeStatsView, Interpolation, LinkLine, LinksAnswer, LinksRequest,
+    MatrixRequest, MatrixStats, MethodResult, Orbit, PairGeometry, PickAnswer, PickRequest,
+    PlacedPatch, Polyline, Problem, RadiosityScene, RadiositySceneStats, RadiosityView, Shown,
+    SolveProgress, SolveRequest, SolveSummary, StepRecord, StepsTrace,
 };
 pub use scenes::{
     CompareStats, MethodStats, PolygonStats, SceneFile, SceneFileStats, ShadingCompare,
@@ -251,9 +261,13 @@ pub fn catalog() -> &'static Catalog {
     static CATALOG: OnceLock<Catalog> = OnceLock::new();
     CATALOG.get_or_init(|| {
         let mut scenes = scenes::all();
-        scenes.extend(trace::scenes());
         let mut traces = traces::all();
+        scenes.extend(trace::scenes());
         traces.extend(trace::traces());
+        scenes.extend(accel::scenes());
+        traces.extend(accel::traces());
+        scenes.extend(radiosity::scenes());
+        traces.extend(radiosity::traces());
         Catalog {
             scenes,
             traces,

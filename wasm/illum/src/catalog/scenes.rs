@@ -88,7 +88,10 @@ pub struct PolygonStats {
 }
 
 /// A renderer for `screen` kept in the session, so that frame after frame reuses its buffers.
-fn renderer_for(session: &mut Session, screen: &Screen) -> Result<Rc<RefCell<Renderer>>, Error> {
+pub(super) fn renderer_for(
+    session: &mut Session,
+    screen: &Screen,
+) -> Result<Rc<RefCell<Renderer>>, Error> {
     let rows = screen.rows()?;
     let key = format!(
         "renderer:{}x{}:{}-{}",

@@ -10,7 +10,8 @@
 //!   [`polyhedron`] (bounding-sphere rejection, slides 59–61);
 //! - [`watertight`] (Woop, Benthin and Wald) beside [`moller_trumbore`], [`mesh`], [`leaks`] the
 //!   latter's leaks on shared edges of closed meshes;
-//! - [`aabb`] slab test, [`bounding_sphere`];
+//! - [`aabb`] slab test, [`bounding_sphere`]; [`accel`] the structures that reduce the tests
+//!   (bounding-volume hierarchy, regular grid, octree) behind one [`Aggregate`] interface;
 //! - [`csg`] union, intersection and difference by ray intervals;
 //! - [`patch`] bicubic Bézier patches by Newton's method with a subdivision fallback;
 //! - [`shape`] the closed set of all of them, [`closest_hit`] over a list;
@@ -28,6 +29,7 @@
 //! it (outwards for solids) and `front` tells whether the ray arrives on that side.
 
 pub mod aabb;
+pub mod accel;
 pub mod bounding_sphere;
 pub mod counts;
 pub mod csg;
@@ -62,6 +64,7 @@ pub mod watertight;
 pub mod world;
 
 pub use aabb::Aabb;
+pub use accel::{Accelerated, Aggregate, Structure};
 pub use bounding_sphere::BoundingSphere;
 pub use counts::{Counts, SkippedWork};
 pub use csg::{Csg, Op, Solid};
