@@ -38,4 +38,7 @@ export const registry: Record<string, () => Promise<{ mount: MountFn }>> = {
   'radiosity-matrix': () => import('../widgets/radiosity-matrix'),
   'gather-vs-shoot': () => import('../widgets/gather-vs-shoot'),
   'radiosity-aspects': () => import('../widgets/radiosity-aspects'),
+  'raytrace': () => import('../widgets/raytrace'),
+  'ray-tree': () => import('../widgets/ray-tree'),
+  'ray-diagram': () => import('../widgets/ray-diagram'),
 };

@@ -8,7 +8,9 @@
 //!   against 4,096 paths;
 //! - `area-light-random`, `area-light-stratified` (slide "Light Sources"): the area light's
 //!   n × n samples (1 … 256) for the soft shadow of the ball, 24 × 18 pixels, against 32 × 32
-//!   stratified samples.
+//!   stratified samples;
+//! - `trace-depth` (slides "Ray-Tracing Concepts", "Rays & Ray Tree"): the depth limit (1 … 8)
+//!   on the mirror and glass spheres, 32 × 24 pixels, no cutoff, against the limit 16.
 //!
 //! Each takes the widget's `{"scene": …, "options": …}` (either may be left out: the preset and
 //! the default options).
@@ -29,12 +31,14 @@ pub const SUPERSAMPLING_JITTERED: &str = "trace-supersampling-jittered";
 pub const PATH_SAMPLES: &str = "path-samples";
 pub const AREA_RANDOM: &str = "area-light-random";
 pub const AREA_STRATIFIED: &str = "area-light-stratified";
-pub const NAMES: [&str; 5] = [
+pub const DEPTH: &str = "trace-depth";
+pub const NAMES: [&str; 6] = [
     SUPERSAMPLING_REGULAR,
     SUPERSAMPLING_JITTERED,
     PATH_SAMPLES,
     AREA_RANDOM,
     AREA_STRATIFIED,
+    DEPTH,
 ];
 
 /// n of the n × n supersampling ladder and its reference.
@@ -43,6 +47,8 @@ pub const SUPERSAMPLING_REFERENCE: u32 = 32;
 pub const PATH_LADDER: [u32; 9] = [1, 2, 4, 8, 16, 32, 64, 128, 256];
 pub const PATH_REFERENCE: u32 = 4096;
 pub const AREA_LADDER: [u32; 8] = [1, 2, 3, 4, 6, 8, 12, 16];
+pub const DEPTH_LADDER: [u32; 7] = [1, 2, 3, 4, 5, 6, 8];
+pub const DEPTH_REFERENCE: u32 = 16;
 
 /// Every experiment with its preset and default options.
 pub fn experiments() -> Vec<Experiment> {
@@ -77,6 +83,7 @@ pub fn by_name(name: &str, params_json: &str) -> Option<Result<Experiment, Error
             SUPERSAMPLING_JITTERED => supersampling(scene, options, Supersampling::Jittered),
             PATH_SAMPLES => path_samples(scene, options),
             AREA_RANDOM => area_light(scene, options, Sampling::Random),
+            DEPTH => depth_limit(scene, options),
             _ => area_light(scene, options, Sampling::Stratified),
         })
     })
@@ -192,6 +199,53 @@ fn path_samples(scene: Scene, options: TraceOptions) -> Experiment {
     }
 }
 
+/// The depth limit of the recursion: each limit against a far deeper one, every secondary ray
+/// traced however weak (no cutoff), one ray per pixel centre.
+fn depth_limit(scene: Scene, options: TraceOptions) -> Experiment {
+    let (w, h) = (32, 24);
+    let base = TraceOptions {
+        block: 1,
+        samples: 1,
+        cutoff: 0.0,
+        ..options
+    };
+    let reference = {
+        let s = scene.clone();
+        move || {
+            whitted(
+                &s,
+                TraceOptions {
+                    max_depth: DEPTH_REFERENCE,
+                    ..base
+                },
+                w,
+                h,
+            )
+        }
+    };
+    Experiment {
+        name: DEPTH.into(),
+        knob: "depth limit (deepest secondary ray)".into(),
+        reference: format!(
+            "the depth limit {DEPTH_REFERENCE}, {w}×{h} image, no cutoff; RMSE of linear RGB"
+        ),
+        metric: Metric::Rmse,
+        settings: DEPTH_LADDER.iter().map(|&d| d as f64).collect(),
+        compute_reference: Box::new(reference),
+        approximate: Box::new(move |d| {
+            whitted(
+                &scene,
+                TraceOptions {
+                    max_depth: d as u32,
+                    ..base
+                },
+                w,
+                h,
+            )
+        }),
+    }
+}
+
 /// The scene's area lights (all other lights dropped) with `n × n` samples placed by `how`.
 fn area_only(scene: &Scene, n: u32, how: Sampling) -> Scene {
     let lights = scene
@@ -275,6 +329,13 @@ mod tests {
             random.points[5]
         );
         assert!(strat.order.unwrap() < random.order.unwrap());
+        // A deeper limit is closer to the reference, and the deepest of the ladder is close.
+        let depth = curve(DEPTH);
+        assert!(depth.points[0].error > depth.points.last().unwrap().error * 4.0);
+        assert!(depth
+            .points
+            .windows(2)
+            .all(|p| p[1].error <= p[0].error + 1e-12));
         let jittered = curve(SUPERSAMPLING_JITTERED);
         assert!(jittered.points.last().unwrap().error < jittered.points[0].error / 2.0);
         assert!(by_name("nope", "{}").is_none());
