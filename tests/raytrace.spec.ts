@@ -139,6 +139,14 @@ test('clicking a pixel of the glass sphere gives both children; the depth limit 
   const steps = await root.locator('[data-role=steps] li').evaluateAll((l) => l.map((x) => (x as HTMLElement).dataset.step));
   expect(steps[0]).toBe('ray');
   expect(steps).toEqual(expect.arrayContaining(['feeler', 'reflection', 'transparency', 'sum']));
+  // Step 2 runs once per light at every hit; a light behind the surface needs no feeler and is
+  // listed as skipped with 0 cast.
+  const hits = tree.filter((n) => n.material !== null).length;
+  expect(steps.filter((x) => x === 'feeler').length).toBe(3 * hits);
+  const skipped = Number(await root.getAttribute('data-feelers-skipped'));
+  expect(skipped).toBeGreaterThan(0);
+  await expect(root.locator('[data-role=steps] li[data-skipped=true]')).toHaveCount(skipped);
+  await expect(root.locator('[data-role=steps] li[data-skipped=true]').first()).toContainText('skipped, 0 cast');
   await root.locator('input[data-param=max_depth]').fill('1');
   await expect.poll(async () => Math.max(...(await json(root, 'data-tree')).map((n: { depth: number }) => n.depth))).toBe(1);
   const cut = await json(root, 'data-tree');

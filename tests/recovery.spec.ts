@@ -210,6 +210,7 @@ test('after a panic every widget kind starts afresh on its slide', async ({ page
   const kinds = [
     [22, 'shading-compare'], [26, 'gouraud-stepper'], [29, 'mach-bands'], [33, 'phong-normals'], [34, 'gouraud-highlight'],
     [70, 'radiosity-scene'], [80, 'form-factor'], [85, 'hemicube'], [78, 'radiosity-matrix'], [90, 'gather-vs-shoot'], [96, 'radiosity-aspects'],
+    [37, 'raytrace'], [50, 'ray-tree'], [46, 'ray-diagram'],
   ] as const;
   for (const [n, id] of kinds) {
     await page.goto(`./#/${n}`);

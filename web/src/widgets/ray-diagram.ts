@@ -93,7 +93,7 @@ export const mount: MountFn = (root, ctx) => {
       g.setLineDash([]);
     };
     const arrow = (from: readonly number[], v: readonly number[], colour: string, label: string) => {
-      const to = [from[0] + v[0] * 0.9, from[1] + v[1] * 0.9];
+      const to = [from[0] + v[0] * 1.4, from[1] + v[1] * 1.4];
       line(from, to, colour, 2.5);
       const [ax, ay] = px(from), [bx, by] = px(to);
       const a = Math.atan2(by - ay, bx - ax);

@@ -120,7 +120,7 @@ export const mount: MountFn = (root, ctx) => {
         <figure><svg data-role="side" class="rt-svg" role="img" aria-label="side view of the pixel's rays"></svg><figcaption>side view: rays (P primary, R reflected, T transmitted) and shadow feelers (red: blocked)</figcaption></figure>
         <figure><svg data-role="tree" class="rt-svg" role="img" aria-label="the binary ray tree of the pixel"></svg><figcaption data-role="tree-caption">the ray tree</figcaption></figure>
       </div>
-      <ol class="rt-steps" data-role="steps"></ol>
+      <ol class="rt-steps" data-role="steps" tabindex="0" aria-label="the basic algorithm's steps for this pixel"></ol>
     </div>
     <div class="rt-marker" data-role="marker"></div>`;
   let lastKey = '';
@@ -148,15 +148,28 @@ export const mount: MountFn = (root, ctx) => {
     drawSide(sideSvg, a.side);
     drawTree(treeSvg, a.tree);
     const steps = kit.q('steps');
+    // The lights each node needed no feeler for (step 2 skipped), after that node's ray.
+    const byId = new Map<number, RayNode>();
+    const index = (n: RayNode) => (byId.set(n.id, n), n.children.forEach(index));
+    index(a.tree);
+    let skippedFeelers = 0;
     steps.replaceChildren(
       ...a.steps.map((x) => {
         const li = document.createElement('li');
         li.dataset.step = x.step;
         li.textContent = stepText(x);
+        const light = x.step === 'feeler' ? x.light : -1;
+        const seen = byId.get(x.node)?.lights.find((l) => l.light === light);
+        if (seen && seen.feelers === 0 && seen.note) {
+          skippedFeelers++;
+          li.dataset.skipped = 'true';
+          li.textContent = `2. shadow feeler of ray ${x.node} to light ${light}: skipped, 0 cast — ${seen.note}`;
+        }
         return li;
       }),
     );
-    kit.q('tree-caption').textContent = `pixel (${a.pixel[0]}, ${a.pixel[1]}): ${a.nodes} rays, depth ${a.depth}, ${a.work.shadow} shadow feelers`;
+    root.dataset.feelersSkipped = String(skippedFeelers);
+    kit.q('tree-caption').textContent = `pixel (${a.pixel[0]}, ${a.pixel[1]}): ${a.nodes} rays, depth ${a.depth}, ${a.work.shadow} shadow feelers cast, ${skippedFeelers} skipped`;
     root.dataset.tree = JSON.stringify(flat(a.tree));
     root.dataset.pixel = JSON.stringify(a.pixel);
     root.dataset.treeWork = JSON.stringify(a.work);
