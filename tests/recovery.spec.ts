@@ -312,6 +312,7 @@ test('after a panic every widget kind starts afresh on its slide', async ({ page
     [70, 'radiosity-scene'], [80, 'form-factor'], [85, 'hemicube'], [78, 'radiosity-matrix'], [90, 'gather-vs-shoot'], [96, 'radiosity-aspects'],
     [0, 'illumination-teapot'], [4, 'ambient-scene'], [6, 'incidence'], [9, 'diffuse-row'], [13, 'highlight'],
     [16, 'fresnel'], [19, 'phong-blinn'], [18, 'specular-table'], [20, 'build-up'],
+    [37, 'raytrace'], [50, 'ray-tree'], [46, 'ray-diagram'],
   ] as const;
   for (const [n, id] of kinds) {
     await page.goto(`./#/${n}`);

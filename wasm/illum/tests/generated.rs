@@ -6,6 +6,7 @@
 use illum::catalog::{self, catalog};
 use illum::raster::{gouraud, phong, profile};
 use illum::ray::accel::{compare, grid_trace, objects, octree, octree_view};
+use illum::ray::{leaks, polygon, primary, shadow, side_view, sphere_precision, tree};
 use illum::{
     diagram, image, light, measure, radiosity, raster, ray, scene, shading, spec, texture,
 };
@@ -59,6 +60,9 @@ fn typescript() -> String {
         shading::Rgb, shading::Material, shading::Specular, shading::Medium, shading::ShadeWork,
         shading::fit::Fit, light::Light, light::Attenuation, light::Sampling, diagram::Label,
         scene::spheres::BallStats,
+        shading::Rgb, shading::Material, shading::Specular, shading::Medium, shading::Checker,
+        shading::ShadeWork,
+        light::Light, light::Attenuation, light::Sampling,
         raster::Camera, raster::Shading, raster::Options, raster::Stats,
         gouraud::Vertex, gouraud::Evaluation, gouraud::Pixel, gouraud::EdgeTerms,
         gouraud::PixelTerms, gouraud::ScanlineTerms, gouraud::Trace, gouraud::Gouraud,
@@ -78,6 +82,26 @@ fn typescript() -> String {
         catalog::GouraudRequest, catalog::NormalsRequest, catalog::ProfileRequest,
         catalog::LambertLight, catalog::HighlightLight, catalog::LightAnswer,
         catalog::TessellationRequest, catalog::MeshData,
+        ray::Counts, ray::TraceOptions, ray::TraceWork, primary::Supersampling,
+        ray::world::Normalised, shadow::Feeler,
+        tree::RayKind, tree::NodeHit, tree::LightSeen, tree::Stopped, tree::RayNode,
+        tree::AlgorithmStep,
+        side_view::SideView, side_view::SideShape, side_view::SideLight, side_view::SideRay,
+        side_view::SideFeeler,
+        ray::diagram::DiagramSlide, ray::diagram::DiagramRequest, ray::diagram::DiagramShape,
+        ray::diagram::Occluded, ray::diagram::DiagramHit, ray::diagram::Diagram,
+        polygon::FillRule, polygon::Step,
+        leaks::LeakMesh, leaks::Precision, leaks::LeakParams, leaks::Crossings, leaks::FailedRay,
+        leaks::LeakReport,
+        sphere_precision::PrecisionParams, sphere_precision::MethodError,
+        sphere_precision::PrecisionPoint,
+        catalog::RayTrace, catalog::RayTraceStats, catalog::GlobalIllumination,
+        catalog::GlobalWork, catalog::GlobalStats, catalog::RayTreeRequest,
+        catalog::RayTreeAnswer, catalog::LightDrag, catalog::LightMoved,
+        catalog::SurfaceKind, catalog::Surfaces, catalog::SurfacesStats,
+        catalog::PolyhedronKind, catalog::PolyhedronScene, catalog::PolyhedronStats,
+        catalog::PrecisionImage, catalog::PrecisionWork, catalog::PrecisionStats,
+        catalog::InsideOutsideRequest, catalog::InsideOutside, catalog::LeakView,
         ray::accel::Structure, ray::accel::Choice, catalog::Pick, catalog::Raycast,
         catalog::RaycastWork, catalog::RaycastStats, catalog::AccelCompare,
         compare::Method, compare::MethodFigures, compare::CompareFigures,
@@ -145,7 +169,11 @@ fn typescript() -> String {
         catalog::DisplacementStats, catalog::BumpProbe, catalog::BumpAnswer,
         catalog::ImageCheck, catalog::ImageInfo,
     );
-    let parts: Vec<String> = parts.into_iter().chain(closure.out).collect();
+    // A type listed twice (by two parts of the lecture that both use it) is declared once; two
+    // different declarations of one name are left for tsc to refuse.
+    let mut parts: Vec<String> = parts.into_iter().chain(closure.out).collect();
+    let mut seen = std::collections::HashSet::new();
+    parts.retain(|p| seen.insert(p.clone()));
     let mut out = String::from(
         "// Generated from the Rust types of the core by `cargo test -p illum --test generated`\n\
          // (ILLUM_WRITE_GENERATED=1 to rewrite). Do not edit: change the Rust type instead.\n\n",

@@ -81,4 +81,7 @@ export const registry: Record<string, () => Promise<{ mount: MountFn }>> = {
   'displacement-mapping': () => import('../widgets/displacement-mapping'),
   'multitexturing': () => import('../widgets/multitexturing'),
   'multitexture-bump-env': () => import('../widgets/multitexturing').then((m) => ({ mount: m.bumpEnvTexture })),
+  'raytrace': () => import('../widgets/raytrace'),
+  'ray-tree': () => import('../widgets/ray-tree'),
+  'ray-diagram': () => import('../widgets/ray-diagram'),
 };

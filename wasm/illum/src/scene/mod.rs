@@ -19,6 +19,7 @@ pub mod mapping;
 pub mod object;
 pub mod plan;
 pub mod polygon;
+pub mod presets;
 pub mod spheres;
 
 pub use object::{Normals, Object};
