@@ -196,12 +196,25 @@ fn render_json_lists_the_passes_the_plan_left_out() {
     assert_eq!(one[1].1, "its intensity I_l is 0");
     assert_eq!(one[2].1, "k_s = 0 on every surface");
     assert!(work["pixel_shadings"].as_u64().unwrap() > 0, "{work}");
-    // A second object can cast a shadow: the polygon renderer says it leaves shadows out, and
-    // with k_s > 0 the specular pass runs.
+    // A second object can cast a shadow, so the scene goes to the ray tracer, which sends shadow
+    // feelers (no "shadows" skip); with k_s > 0 the specular pass runs, and the tracer names the
+    // ray passes this scene does not need: no k_t, no k_r, one ray per pixel.
     let box_ = r#"{"type": "box", "min": [-3, -3, -3], "max": [-2, -2, -2], "material": "m"}"#;
     let shiny = lights.replace(r#""ks": 0"#, r#""ks": 0.4"#);
     let (two, _) = render(&format!(r#"{{{shiny}, "objects": [{sphere}, {box_}]}}"#));
     let passes: Vec<&str> = two.iter().map(|(p, _)| p.as_str()).collect();
-    assert_eq!(passes, ["light 0", "light 2", "shadows"], "{two:?}");
+    assert_eq!(
+        passes,
+        [
+            "light 0",
+            "light 2",
+            "refraction rays",
+            "reflection rays",
+            "supersampling"
+        ],
+        "{two:?}"
+    );
+    assert_eq!(two[2].1, "k_t = 0 on every surface");
+    assert_eq!(two[3].1, "k_r = 0 on every surface");
     std::fs::remove_dir_all(&dir).ok();
 }
