@@ -24,6 +24,9 @@ export type MountFn = (root: HTMLElement, ctx: WidgetContext) => WidgetInstance;
 /** A mapping widget: the generic one of ../widgets/mapping, configured for its slide. */
 const mapping = (id: string) => () => import('../widgets/mapping-widgets').then((m) => ({ mount: m.mountFor(id) }));
 
+/** An intersection widget (slides 54–62): the generic one of ../widgets/intersect, configured per id. */
+const intersect = (id: string) => () => import('../widgets/intersect').then((m) => ({ mount: m.mountFor(id) }));
+
 /** Widgets by id, each imported lazily when its slide is shown. */
 export const registry: Record<string, () => Promise<{ mount: MountFn }>> = {
   'lambert-sphere': () => import('../widgets/lambert-sphere'),
@@ -82,6 +85,10 @@ export const registry: Record<string, () => Promise<{ mount: MountFn }>> = {
   'multitexturing': () => import('../widgets/multitexturing'),
   'multitexture-bump-env': () => import('../widgets/multitexturing').then((m) => ({ mount: m.bumpEnvTexture })),
   'raytrace': () => import('../widgets/raytrace'),
+  'global-illumination': intersect('global-illumination'),
+  'ray-surfaces': intersect('ray-surfaces'),
+  'sphere-precision': intersect('sphere-precision'),
+  'ray-polyhedron': intersect('ray-polyhedron'),
   'ray-tree': () => import('../widgets/ray-tree'),
   'ray-diagram': () => import('../widgets/ray-diagram'),
 };
