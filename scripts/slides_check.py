@@ -16,7 +16,9 @@ position of the heading) with a YAML front matter block
     ---
 
 followed by a non-empty Markdown body whose $...$ / $$...$$ math delimiters
-are balanced. Prints every problem found and exits 1, or prints
+are balanced and which ends with a non-empty "## Notes" section (the lecturer's
+notes, shown only in the presenter view); the widgets list names at least one
+registered widget. Prints every problem found and exits 1, or prints
 "<count> slides OK" and exits 0. Standard library only.
 """
 
@@ -369,6 +371,8 @@ def check_file(path, idx, heading):
             for w in fm["widgets"]:
                 if w not in KNOWN_WIDGETS:
                     out.append("unknown widget %r" % w)
+            if not fm["widgets"]:
+                out.append("no widget: every slide has a live one")
 
     body = "\n".join(lines[end + 1:])
     if not body.strip():
@@ -380,6 +384,11 @@ def check_file(path, idx, heading):
         if not fence and ln.startswith("---"):
             out.append("body line starts with '---': %r" % ln)
     out += math_problems(body)
+    parts = re.split(r"^## Notes[ \t]*$", body, flags=re.M)
+    if len(parts) != 2 or not parts[1].strip():
+        out.append("no lecturer's notes: the body ends with one non-empty '## Notes' section")
+    elif not parts[0].strip():
+        out.append("the slide text before '## Notes' is empty")
     return out
 
 
