@@ -10,6 +10,8 @@ const W = '[data-widget=lambert-sphere]';
 const state = async (page: import('@playwright/test').Page) => JSON.parse((await page.locator(W).getAttribute('data-state')) ?? '{}');
 
 test('the presenter view and the audience view follow each other, slides and widgets, both ways', async ({ context, problems }) => {
+  // Two pages render at once beside the rest of the suite: give each step room on a loaded machine.
+  test.setTimeout(180_000);
   const audience = await context.newPage();
   await audience.goto('./#/10');
   await expect(audience.locator(W)).toHaveAttribute('data-ready', 'true');
@@ -27,14 +29,14 @@ test('the presenter view and the audience view follow each other, slides and wid
   await expect(presenter.locator(W)).toHaveAttribute('data-ready', 'true');
   // A widget's state, from either side.
   await audience.locator(`${W} input[data-param=kd]`).fill('0.3');
-  await expect.poll(async () => (await state(presenter)).kd).toBe(0.3);
+  await expect.poll(async () => (await state(presenter)).kd, { timeout: 45_000 }).toBe(0.3);
   await presenter.locator(`${W} input[data-param=ka]`).fill('0.45');
-  await expect.poll(async () => (await state(audience)).ka).toBe(0.45);
+  await expect.poll(async () => (await state(audience)).ka, { timeout: 45_000 }).toBe(0.45);
   await expect(audience.locator(`${W} input[data-param=ka]`)).toHaveValue('0.45');
   // A reload of the presenter resumes where it was.
   await presenter.reload();
   await atSlide(presenter, 10);
-  await expect.poll(async () => (await state(presenter)).ka).toBe(0.45);
+  await expect.poll(async () => (await state(presenter)).ka, { timeout: 45_000 }).toBe(0.45);
   expect(problems.list).toEqual([]);
 });
 

@@ -65,6 +65,8 @@ export async function printView(app: HTMLElement, slides: Slide[]) {
         await ready(root);
         freeze(root);
         instance.destroy();
+        // A plot that was still being laid out may have put its canvas in after the first freeze.
+        freeze(root);
       } catch (e) {
         root.textContent = `The widget could not be shown: ${e instanceof Error ? e.message : e}`;
       }
@@ -73,5 +75,7 @@ export async function printView(app: HTMLElement, slides: Slide[]) {
     }
     app.dataset.printed = String(k + 1);
   }
+  // A last look for any canvas a widget added late (after its own freeze).
+  freeze(app);
   app.dataset.printReady = 'true';
 }
