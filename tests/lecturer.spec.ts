@@ -3,7 +3,8 @@
 // worker stopped in the middle of a render.
 
 import { test, expect, atSlide, slides, canvasHash } from './fixtures';
-import { existsSync, readFileSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 
 const W = '[data-widget=lambert-sphere]';
@@ -38,6 +39,26 @@ test('the presenter view and the audience view follow each other, slides and wid
   await atSlide(presenter, 10);
   await expect.poll(async () => (await state(presenter)).ka, { timeout: 45_000 }).toBe(0.45);
   expect(problems.list).toEqual([]);
+});
+
+test("each slide's notes are in the presenter view and not in the audience view", async ({ context }) => {
+  const dir = fileURLToPath(new URL('../slides/', import.meta.url));
+  for (const n of [10, 57, 120]) {
+    const file = readdirSync(dir).find((f) => f.startsWith(`${String(n).padStart(3, '0')}-`))!;
+    const notes = readFileSync(join(dir, file), 'utf8').split(/^## Notes[ \t]*$/m)[1] ?? '';
+    // A run of plain words, which reads the same after the Markdown and KaTeX rendering.
+    const phrase = /[A-Za-z][A-Za-z ,']{24,}[A-Za-z]/.exec(notes)?.[0];
+    expect(phrase, `slide ${n} has notes`).toBeTruthy();
+    const presenter = await context.newPage();
+    await presenter.goto(`./?presenter#/${n}`);
+    await expect(presenter.locator('[data-role=notes]')).toContainText(phrase!);
+    const audience = await context.newPage();
+    await audience.goto(`./#/${n}`);
+    await expect(audience.locator('#app')).toHaveAttribute('data-slide', String(n));
+    expect(await audience.locator('#app').innerText()).not.toContain(phrase!);
+    await presenter.close();
+    await audience.close();
+  }
 });
 
 test('the print view shows every slide with its widgets as pictures, and prints one page per slide', async ({ page }) => {
