@@ -79,19 +79,7 @@ impl ColouredMesh<'_> {
                 )));
             }
         }
-        if let Some(bad) = self
-            .triangles
-            .iter()
-            .find(|tri| tri.iter().any(|&i| i as usize >= n))
-        {
-            return Err(Error::Invalid(format!(
-                "coloured mesh: triangle {bad:?} refers to a vertex beyond {n}"
-            )));
-        }
-        if !self.positions.iter().all(|p| p.is_finite()) {
-            return Err(Error::Invalid("coloured mesh: non-finite position".into()));
-        }
-        Ok(())
+        super::renderer::check_triangles("coloured mesh", self.positions, self.triangles)
     }
 }
 

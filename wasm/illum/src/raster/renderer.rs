@@ -138,17 +138,26 @@ pub(super) fn check_mesh(mesh: &Mesh) -> Result<(), Error> {
             mesh.parts.len()
         )));
     }
-    if let Some(t) = mesh
-        .triangles
+    check_triangles("mesh", &mesh.positions, &mesh.triangles)
+}
+
+/// Every triangle's indices name a vertex and every position is finite; errors start with `what`.
+pub(super) fn check_triangles(
+    what: &str,
+    positions: &[Vec3],
+    triangles: &[[u32; 3]],
+) -> Result<(), Error> {
+    let n = positions.len();
+    if let Some(t) = triangles
         .iter()
         .find(|t| t.iter().any(|&i| i as usize >= n))
     {
         return Err(Error::Invalid(format!(
-            "mesh: triangle {t:?} refers to a vertex beyond {n}"
+            "{what}: triangle {t:?} refers to a vertex beyond {n}"
         )));
     }
-    if !mesh.positions.iter().all(|p| p.is_finite()) {
-        return Err(Error::Invalid("mesh: non-finite position".into()));
+    if !positions.iter().all(|p| p.is_finite()) {
+        return Err(Error::Invalid(format!("{what}: non-finite position")));
     }
     Ok(())
 }
