@@ -1,5 +1,8 @@
-// 10,000 random parameter changes across the widgets of a slide: the JS heap and the workers'
-// wasm memory stay within 10% of what they were after a warm-up.
+// 10,000 random parameter changes across the widgets of a slide: the JS heap stays within 10% of
+// what it was after a warm-up, and the workers' wasm memory levels off (a further run of 5,000
+// changes grows it by nothing) at most 30% above it — the session caches hold a bounded number
+// of meshes whose sizes depend on the settings, so the high-water mark may rise, but a leak
+// would grow in every run.
 
 import { test, expect } from './fixtures';
 import { memoryStress } from './bench/memory.mjs';
@@ -12,7 +15,8 @@ for (const n of [10, 28]) {
     console.log(`#/${n}: ${JSON.stringify(m)}`);
     expect(m.wasm_bytes_before).toBeGreaterThan(0);
     expect(m.js_heap_growth_pct).toBeLessThanOrEqual(10);
-    expect(m.wasm_growth_pct).toBeLessThanOrEqual(10);
+    expect(m.wasm_levelled).toBe(true);
+    expect(m.wasm_ceiling_growth_pct).toBeLessThanOrEqual(30);
     expect(problems.list).toEqual([]);
   });
 }

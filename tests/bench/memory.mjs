@@ -64,8 +64,15 @@ async function changes(page, count, seed) {
   );
 }
 
-/** Runs the stress on the slide open in `page`: figures in bytes and the growth in percent. */
-export async function memoryStress(page, { count = 10_000, warmup = 1_000, seed = 7 } = {}) {
+/** Runs the stress on the slide open in `page`: figures in bytes and the growth in percent.
+ *
+ * The session caches keep a bounded number of built meshes whose sizes depend on the parameters,
+ * so a worker's wasm memory (which never shrinks) can rise to a new high-water mark when large
+ * settings happen to come together. A leak keeps growing, a high-water mark levels off: after
+ * the measured run, further runs of `phase` changes follow (at most `maxPhases`) until one of
+ * them grows the wasm memory by nothing; `wasm_levelled` says whether that happened and
+ * `wasm_ceiling_bytes` is where it stopped. */
+export async function memoryStress(page, { count = 10_000, warmup = 1_000, seed = 7, phase = 5_000, maxPhases = 6 } = {}) {
   await settle(page);
   await changes(page, warmup, seed);
   await settle(page);
@@ -76,6 +83,17 @@ export async function memoryStress(page, { count = 10_000, warmup = 1_000, seed 
   await settle(page);
   const heap1 = await heapUsed(page);
   const wasm1 = await wasm();
+  let levelled = wasm1 === wasm0;
+  let last = wasm1;
+  let extra = 0;
+  for (let i = 0; !levelled && i < maxPhases; i++) {
+    await changes(page, phase, seed + 2 + i);
+    await settle(page);
+    extra += phase;
+    const w = await wasm();
+    levelled = w === last;
+    last = w;
+  }
   const pct = (a, b) => Math.round(((b - a) / a) * 1000) / 10;
   return {
     changes: count,
@@ -85,5 +103,9 @@ export async function memoryStress(page, { count = 10_000, warmup = 1_000, seed 
     wasm_bytes_before: wasm0,
     wasm_bytes_after: wasm1,
     wasm_growth_pct: wasm0 > 0 ? pct(wasm0, wasm1) : null,
+    wasm_levelled: levelled,
+    wasm_extra_changes: extra,
+    wasm_ceiling_bytes: last,
+    wasm_ceiling_growth_pct: wasm0 > 0 ? pct(wasm0, last) : null,
   };
 }

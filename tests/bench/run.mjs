@@ -429,7 +429,8 @@ try {
   say(`radiosity, progressive refinement to 1 % at 1,029 elements: from the matrix ${fmt1(pr.from_matrix)}; with hemicube rows on demand ${fmt1(pr.hemicube_rows_on_demand)} (goal ≤ 1 s)`);
 
   // Memory: 10,000 random parameter changes across the widgets of a slide; the JS heap after a
-  // collection and the workers' wasm memory, after a warm-up and at the end.
+  // collection and the workers' wasm memory, after a warm-up and at the end, and where the wasm
+  // memory levels off.
   figures.memory = {};
   for (const n of !want('memory') ? [] : (process.env.BENCH_MEMORY_SLIDES ?? '10,28').split(',').map(Number)) {
     const p = await openPage(`#/${n}`);
@@ -439,7 +440,8 @@ try {
     const mb = (b) => (b / 1048576).toFixed(2);
     say(
       `memory, slide #/${n}, ${m.changes} random changes: JS heap ${mb(m.js_heap_bytes_before)} → ${mb(m.js_heap_bytes_after)} MiB ` +
-        `(${m.js_heap_growth_pct >= 0 ? '+' : ''}${m.js_heap_growth_pct}%), wasm ${mb(m.wasm_bytes_before)} → ${mb(m.wasm_bytes_after)} MiB (+${m.wasm_growth_pct}%)`,
+        `(${m.js_heap_growth_pct >= 0 ? '+' : ''}${m.js_heap_growth_pct}%), wasm ${mb(m.wasm_bytes_before)} → ${mb(m.wasm_bytes_after)} MiB (+${m.wasm_growth_pct}%), ` +
+        (m.wasm_levelled ? `levelled at ${mb(m.wasm_ceiling_bytes)} MiB after ${m.wasm_extra_changes} more` : `still growing after ${m.wasm_extra_changes} more (${mb(m.wasm_ceiling_bytes)} MiB)`),
     );
   }
 } finally {

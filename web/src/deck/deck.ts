@@ -112,6 +112,7 @@ export class Deck {
       (n, id, state) => this.applyRemoteState(n, id, state),
     );
     if (this.mode === 'presenter') window.setInterval(() => this.tick(), 1000);
+    resumeAfterReload();
     this.fromUrl();
     this.app.dataset.deckReady = 'true';
   }
@@ -221,6 +222,7 @@ export class Deck {
     window.clearTimeout(this.urlTimer);
     this.urlTimer = 0;
     this.pendingUrl = -1;
+    keepLatest(null);
     this.index = idx;
     const s = this.slides[idx];
     this.app.dataset.slide = String(s.n);
@@ -281,6 +283,7 @@ export class Deck {
     if (this.slides[this.index].n !== n) return;
     this.widgetState[id] = state;
     remember(n, id, state);
+    keepLatest(formatHash({ n, widgets: this.widgetState }));
     if (this.urlTimer) return;
     this.pendingUrl = n;
     this.urlTimer = window.setTimeout(() => this.flushUrl(), 200);
@@ -299,5 +302,33 @@ export class Deck {
     const now = parseHash(location.hash);
     if (this.slides[this.index].n !== n || ('error' in now ? n !== 0 : now.n !== n)) return;
     history.replaceState(history.state, '', formatHash({ n, widgets: this.widgetState }));
+  }
+}
+
+/** This tab's latest URL, kept synchronously on every widget change: the URL itself is written
+ * at most every 200 ms, and a write made while the page is being left does not reach the URL a
+ * reload opens. */
+const LATEST = 'illum-latest-hash';
+
+function keepLatest(hash: string | null) {
+  try {
+    if (hash === null) sessionStorage.removeItem(LATEST);
+    else sessionStorage.setItem(LATEST, hash);
+  } catch {
+    /* storage unavailable: a reload finds the URL's coalesced state */
+  }
+}
+
+/** On a reload, the latest state of the slide in the URL, if the coalesced write missed it. */
+function resumeAfterReload() {
+  try {
+    const nav = performance.getEntriesByType('navigation')[0] as PerformanceNavigationTiming | undefined;
+    const latest = sessionStorage.getItem(LATEST);
+    if (nav?.type !== 'reload' || !latest) return;
+    const now = parseHash(location.hash);
+    const kept = parseHash(latest);
+    if (!('error' in now) && !('error' in kept) && now.n === kept.n) history.replaceState(history.state, '', latest);
+  } catch {
+    /* nothing kept: the URL stands */
   }
 }
