@@ -10,7 +10,7 @@ import { fileURLToPath } from 'node:url';
 import { memoryStress } from './memory.mjs';
 
 const FRAMES = Number(process.env.BENCH_FRAMES ?? 120);
-// BENCH_ONLY=raycast,teapot runs only those sections (navigation, lambert, teapot, compare, raycast, memory).
+// BENCH_ONLY=raycast,teapot runs only those sections (navigation, lambert, teapot, multilight, arealight, compare, raycast, memory; radiosity always runs).
 const ONLY = process.env.BENCH_ONLY?.split(',');
 const want = (section) => !ONLY || ONLY.includes(section);
 const JSON_OUT = process.argv.includes('--json');
@@ -235,6 +235,65 @@ try {
     goal_ms: 16,
   };
   say(`multi-light Blinn-Phong teapot 512×512, ${multi.lights} lights, ${multi.triangles} triangles: frame ${fmt(multiSummary)} frames (goal ≤ 16 ms median); core ${fmt(summary(multi.core))}`);
+  }
+
+  if (want('arealight')) {
+  // 3c. The area light of "Light Sources" (the raytrace widget on slide 2, light 2: a window of
+  //     n × n stratified samples) at the widget's 384×288: for each n the widget's own request
+  //     pair (a coarse frame of one ray per 8 × 8 pixels, then the full frame) is timed, and the
+  //     full frame's RMSE is taken against 32 × 32 samples. The converged frame is the first whose
+  //     RMSE is under one grey level (1/255); its time from the request to the full frame is the
+  //     figure.
+  const area = await page.evaluate(async ({ runs }) => {
+    const engine = window.illum.engine;
+    const base = (await engine.sanitize('raytrace-light-sources', {})).value;
+    const W = 384;
+    const H = 288;
+    const at = (n, block) => {
+      const scene = structuredClone(base.scene);
+      scene.lights = [{ ...scene.lights[2], samples: n }];
+      return { scene, options: { ...base.options, block } };
+    };
+    const reference = (await engine.render('bench', 'raytrace', at(32, 1), W, H)).pixels;
+    const rmse = (a) => {
+      let sum = 0;
+      for (let i = 0; i < a.length; i += 4)
+        for (let c = 0; c < 3; c++) {
+          const d = (a[i + c] - reference[i + c]) / 255;
+          sum += d * d;
+        }
+      return Math.sqrt(sum / ((a.length / 4) * 3));
+    };
+    const median = (v) => [...v].sort((x, y) => x - y)[Math.floor(v.length / 2)];
+    const rows = [];
+    for (const n of [1, 2, 3, 4, 6, 8, 12, 16]) {
+      const first = [];
+      const full = [];
+      let error = 0;
+      let shadow = 0;
+      for (let k = 0; k < runs; k++) {
+        const t0 = performance.now();
+        await engine.render('bench', 'raytrace', at(n, 8), W, H);
+        const t1 = performance.now();
+        const r = await engine.render('bench', 'raytrace', at(n, 1), W, H);
+        const t2 = performance.now();
+        first.push(t1 - t0);
+        full.push(t2 - t0);
+        error = rmse(r.pixels);
+        shadow = r.stats.work.shadow;
+      }
+      rows.push({ n, samples: n * n, first_frame_ms: median(first), converged_frame_ms: median(full), rmse: error, shadow_rays: shadow });
+    }
+    return rows;
+  }, { runs: Math.max(3, Math.round(FRAMES / 24)) });
+  const converged = area.find((r) => r.rmse < 1 / 255) ?? null;
+  figures.area_light_light_sources_384x288 = { rows: area, threshold_rmse: 1 / 255, converged };
+  for (const r of area) say(`area light ${r.n}×${r.n}: first frame ${r.first_frame_ms.toFixed(1)} ms, full frame ${r.converged_frame_ms.toFixed(1)} ms, RMSE ${r.rmse.toExponential(2)} against 32×32`);
+  say(
+    converged
+      ? `area light, "Light Sources" 384×288: time to a converged frame (RMSE < 1/255 against 32×32 samples) ${converged.converged_frame_ms.toFixed(1)} ms at ${converged.n}×${converged.n} samples (first coarse frame ${converged.first_frame_ms.toFixed(1)} ms)`
+      : 'area light, "Light Sources": no setting up to 16×16 came under 1/255',
+  );
   }
 
   // 4. The shading-compare request (reference + flat, Gouraud, Phong with difference images).
