@@ -1,6 +1,9 @@
 //! `cargo bench -p illum --bench teapot`: the Utah teapot (tessellation 10 → 6,320 triangles)
 //! Phong-shaded at 512 × 512, frame by frame into one kept renderer (as the widget draws), with
-//! flat and Gouraud for comparison. Prints median, min and max over the frames.
+//! flat and Gouraud for comparison. Prints median, min and max over the frames. Then the Phong
+//! frame split into 2, 4 and 8 bands of rows drawn one after another (as the workers draw them):
+//! the sum over the bands against the whole frame is the cost of splitting, the slowest band
+//! what a frame waits for when each band has a worker of its own.
 
 use glam::Vec3;
 use illum::geometry::teapot;
@@ -50,6 +53,53 @@ fn main() {
             ms[FRAMES / 2],
             ms[0],
             ms[FRAMES - 1]
+        );
+    }
+    for count in [2u32, 4, 8] {
+        let bands: Vec<Rows> = (0..count)
+            .map(|k| Rows {
+                begin: SIDE * k / count,
+                end: SIDE * (k + 1) / count,
+            })
+            .collect();
+        let mut renderers: Vec<Renderer> = bands
+            .iter()
+            .map(|&rows| Renderer::new(SIDE, SIDE, rows).expect("band renderer"))
+            .collect();
+        let mut per_band = vec![Vec::with_capacity(FRAMES); bands.len()];
+        let mut sums = Vec::with_capacity(FRAMES);
+        for _ in 0..FRAMES {
+            let mut sum = 0.0;
+            for (k, r) in renderers.iter_mut().enumerate() {
+                let start = Instant::now();
+                r.clear();
+                r.draw(
+                    &mesh,
+                    &material,
+                    &scene.camera,
+                    &lighting,
+                    Shading::Phong,
+                    &Options::default(),
+                )
+                .expect("draw");
+                let ms = start.elapsed().as_secs_f64() * 1e3;
+                per_band[k].push(ms);
+                sum += ms;
+            }
+            sums.push(sum);
+        }
+        let median = |v: &mut Vec<f64>| {
+            v.sort_by(f64::total_cmp);
+            v[v.len() / 2]
+        };
+        let bands_ms: Vec<String> = per_band
+            .iter_mut()
+            .map(|v| format!("{:.2}", median(v)))
+            .collect();
+        println!(
+            "phong in {count} bands: sum median {:7.3} ms; bands {} ms",
+            median(&mut sums),
+            bands_ms.join(", ")
         );
     }
 }
