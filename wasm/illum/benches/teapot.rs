@@ -30,6 +30,7 @@ fn main() {
     for shading in [Shading::Phong, Shading::Gouraud, Shading::Flat] {
         let mut ms = Vec::with_capacity(FRAMES);
         let mut written = 0;
+        let mut shaded = 0;
         for _ in 0..FRAMES {
             let start = Instant::now();
             renderer.clear();
@@ -45,10 +46,11 @@ fn main() {
                 .expect("draw");
             ms.push(start.elapsed().as_secs_f64() * 1e3);
             written = stats.fragments - stats.depth_rejected;
+            shaded = stats.pixel_shadings;
         }
         ms.sort_by(f64::total_cmp);
         println!(
-            "{:<8} median {:7.3} ms   min {:7.3} ms   max {:7.3} ms   ({written} pixels written)",
+            "{:<8} median {:7.3} ms   min {:7.3} ms   max {:7.3} ms   ({written} pixels written, {shaded} shaded)",
             shading.name(),
             ms[FRAMES / 2],
             ms[0],
