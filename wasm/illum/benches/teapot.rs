@@ -57,6 +57,39 @@ fn main() {
             ms[FRAMES - 1]
         );
     }
+    // Where a Phong frame's time goes besides the triangles: clearing the buffers and turning
+    // the intensities into pixels.
+    let (mut clear, mut draw, mut pixels) = (Vec::new(), Vec::new(), Vec::new());
+    for _ in 0..FRAMES {
+        let t0 = Instant::now();
+        renderer.clear();
+        let t1 = Instant::now();
+        renderer
+            .draw(
+                &mesh,
+                &material,
+                &scene.camera,
+                &lighting,
+                Shading::Phong,
+                &Options::default(),
+            )
+            .expect("draw");
+        let t2 = Instant::now();
+        std::hint::black_box(renderer.to_image());
+        let t3 = Instant::now();
+        clear.push((t1 - t0).as_secs_f64() * 1e3);
+        draw.push((t2 - t1).as_secs_f64() * 1e3);
+        pixels.push((t3 - t2).as_secs_f64() * 1e3);
+    }
+    for v in [&mut clear, &mut draw, &mut pixels] {
+        v.sort_by(f64::total_cmp);
+    }
+    println!(
+        "phong frame: clear {:.3} ms, draw {:.3} ms, to pixels {:.3} ms (medians)",
+        clear[FRAMES / 2],
+        draw[FRAMES / 2],
+        pixels[FRAMES / 2]
+    );
     for count in [2u32, 4, 8] {
         let bands: Vec<Rows> = (0..count)
             .map(|k| Rows {
