@@ -91,6 +91,44 @@ test('a frame shared by the pool is the frame of one worker, pixel for pixel', a
   }
 });
 
+test('a cheap frame is split where the last frame’s work halves, one band per worker, pixel for pixel the same', async ({ page }) => {
+  await page.goto('./#/1');
+  await page.waitForFunction(() => (window as any).illum?.engine);
+  const r = await page.evaluate(async () => {
+    const engine = (window as any).illum.engine;
+    const params = { mesh: 'teapot', tessellation: 6 };
+    const one = await engine.render('balance', 'polygon-scene', params, 512, 512, { bands: 1 });
+    const frames = [];
+    for (let i = 0; i < 3; i++) {
+      const f = await engine.render('balance', 'polygon-scene', params, 512, 512);
+      let differ = 0;
+      for (let k = 0; k < one.pixels.length; k++) if (one.pixels[k] !== f.pixels[k]) differ++;
+      frames.push({ bands: f.bandRows, ms: f.bandMs, differ, work: f.stats.work });
+    }
+    return { size: engine.size, frames, work: one.stats.work };
+  });
+  // The first frame knows nothing yet: equal bands, two per worker.
+  expect(r.frames[0].bands.length).toBe(r.size * 2);
+  const sizes0 = r.frames[0].bands.map(([s, e]: number[]) => e - s);
+  expect(Math.max(...sizes0) - Math.min(...sizes0)).toBeLessThanOrEqual(1);
+  for (const f of r.frames) {
+    expect(f.differ).toBe(0);
+    expect(f.work).toEqual(r.work);
+    expect(f.bands[0][0]).toBe(0);
+    expect(f.bands[f.bands.length - 1][1]).toBe(512);
+  }
+  if (r.size > 1) {
+    // Later frames: after a frame whose slowest band took under 20 ms, one band per worker, cut by
+    // the work (the teapot does not fill the rows evenly, so the bands are not equal).
+    for (let i = 1; i < r.frames.length; i++) {
+      const cheap = Math.max(...r.frames[i - 1].ms) < 20;
+      expect(r.frames[i].bands.length).toBe(cheap ? r.size : r.size * 2);
+      const sizes = r.frames[i].bands.map(([s, e]: number[]) => e - s);
+      expect(Math.max(...sizes) - Math.min(...sizes)).toBeGreaterThan(1);
+    }
+  }
+});
+
 test('a drag whose frames span several bands ends on the frame of its last state', async ({ page }) => {
   await page.goto('./#/10?lambert-sphere=%7B%22samples%22%3A12%7D');
   const root = page.locator('[data-widget=lambert-sphere]');

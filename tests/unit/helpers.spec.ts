@@ -1,7 +1,8 @@
 // Unit tests of the front end's pure helpers, run by Playwright without a browser page.
 
 import { test, expect } from '@playwright/test';
-import { mergeStats, splitRows } from '../../web/src/engine/bands';
+import { balancedRows, learnRows, mergeStats, splitRows } from '../../web/src/engine/bands';
+import type { Band } from '../../web/src/engine/protocol';
 import { align } from '../../web/src/ui/plot-data';
 import { formatHash, parseHash } from '../../web/src/deck/url';
 import { LinkState } from '../../web/src/ui/link-state';
@@ -18,6 +19,61 @@ test('bands cover the rows exactly once, as equal as can be', () => {
     expect(sizes.every((s) => s > 0)).toBe(true);
   }
   expect(splitRows(10, 0)).toEqual([[0, 10]]);
+});
+
+test('balanced bands cut the learnt work into equal parts and cover the rows once', () => {
+  // Work only in the middle rows (a teapot): 4 equal bands measured, the outer ones took nothing.
+  const last = [
+    { band: [0, 128] as Band, ms: 0 },
+    { band: [128, 256] as Band, ms: 4 },
+    { band: [256, 384] as Band, ms: 1 },
+    { band: [384, 512] as Band, ms: 0 },
+  ];
+  const work = learnRows(512, undefined, last);
+  // The work per row: 4/128 in rows 128–255, 1/128 in rows 256–383, plus the 2 % floor. The cut
+  // for 2 bands is where the cumulative work reaches half of the total, worked out by hand:
+  // total = 5 + 0.1 = 5.1; half = 2.55 = 128·f + (y − 128)·(4/128 + f), f = 0.1/512.
+  const f = 0.1 / 512;
+  const y = 128 + (2.55 - 128 * f) / (4 / 128 + f);
+  const two = balancedRows(512, 2, work);
+  expect(two[0][0]).toBe(0);
+  expect(two[1][1]).toBe(512);
+  expect(two[0][1]).toBe(two[1][0]);
+  expect(Math.abs(two[0][1] - Math.ceil(y))).toBeLessThanOrEqual(1);
+  for (const n of [1, 3, 4, 7]) {
+    const b = balancedRows(512, n, work);
+    expect(b.length).toBe(n);
+    expect(b[0][0]).toBe(0);
+    expect(b[n - 1][1]).toBe(512);
+    for (let k = 1; k < n; k++) expect(b[k][0]).toBe(b[k - 1][1]);
+    expect(b.every(([s, e]) => e > s)).toBe(true);
+  }
+  // All the work in one row still leaves every band a row.
+  const spike = balancedRows(10, 4, learnRows(10, undefined, [{ band: [3, 4], ms: 100 }]));
+  expect(spike.map(([s, e]) => e - s).every((r) => r >= 1)).toBe(true);
+  expect(spike[3][1]).toBe(10);
+  // Nothing usable: equal bands.
+  expect(balancedRows(512, 2, undefined)).toEqual(splitRows(512, 2));
+  expect(balancedRows(512, 2, learnRows(512, undefined, [{ band: [0, 512], ms: 0 }]))).toEqual(splitRows(512, 2));
+  expect(balancedRows(512, 2, learnRows(512, undefined, [{ band: [0, 512], ms: NaN }]))).toEqual(splitRows(512, 2));
+  expect(balancedRows(3, 8, work.subarray(0, 3))).toEqual([[0, 1], [1, 2], [2, 3]]);
+});
+
+test('learning from successive frames balances the bands of a frame whose true work is known', () => {
+  // A made-up truth: 1 per row everywhere and 40 per row in rows 300–339. Each "frame" measures
+  // the truth summed over the bands the learnt work gave; after a few frames the two workers'
+  // bands take the same time within 5 %, which equal bands (halves at row 256) are far from.
+  const truth = Float64Array.from({ length: 512 }, (_, y) => (y >= 300 && y < 340 ? 40 : 1));
+  const measure = (bands: Band[]) => bands.map((band) => ({ band, ms: truth.slice(band[0], band[1]).reduce((a, b) => a + b, 0) }));
+  const equal = measure(splitRows(512, 2));
+  expect(equal[1].ms / equal[0].ms).toBeGreaterThan(5);
+  let work = learnRows(512, undefined, measure(splitRows(512, 4)));
+  let times = measure(balancedRows(512, 2, work));
+  for (let frame = 0; frame < 8; frame++) {
+    work = learnRows(512, work, times);
+    times = measure(balancedRows(512, 2, work));
+  }
+  expect(Math.abs(times[0].ms - times[1].ms) / (times[0].ms + times[1].ms)).toBeLessThan(0.05);
 });
 
 test('band stats: work and cache counts add up, everything else is the first band’s', () => {

@@ -8,9 +8,9 @@
 
 import listing from './generated/catalog.json';
 import type { Curve, Listing } from './generated/core';
-import { mergeStats, splitRows } from './bands';
+import { balancedRows, learnRows, mergeStats, splitRows } from './bands';
 import { spawnWorker } from './spawn';
-import type { Image, Reply, RenderReply, Request, RequestMessage, ResponseMessage, Sanitized } from './protocol';
+import type { Band, Image, Reply, RenderReply, Request, RequestMessage, ResponseMessage, Sanitized } from './protocol';
 
 /** Rejection reason of a request that a newer one on the same channel replaced. */
 export class Dropped extends Error {
@@ -77,6 +77,9 @@ export interface RenderResult {
   /** The longest time one worker spent on a band (the frame's critical path in the core). */
   coreMs: number;
   bands: number;
+  /** The rows of each band, top to bottom, and the time its worker took for it. */
+  bandRows: Band[];
+  bandMs: number[];
 }
 
 export interface RenderOptions {
@@ -92,12 +95,20 @@ export interface RenderOptions {
 
 /** Frames smaller than this many pixels are not worth splitting. */
 const SPLIT_PIXELS = 128 * 128;
-/** Bands per worker of a large frame: more bands than workers let a worker that finishes early
- * take another, so uneven bands (a teapot fills the middle rows) and a busy core even out. */
+/** Bands per worker of a large frame that took long last time: more bands than workers let a
+ * worker that finishes early take another, so a busy core evens out, and latest-wins can stop a
+ * long frame between bands. */
 const BANDS_PER_WORKER = 2;
+/** A frame whose slowest band took less than this (ms) gets one band per worker: each band has
+ * a fixed cost (the request, the vertices, every triangle's test against the band), and the
+ * balanced split already evens out the work. */
+const ONE_BAND_PER_WORKER_MS = 20;
 
 export class Engine {
   readonly size: number;
+  /** Per scene and screen size, the work per row learnt from its frames split by the pool, and
+   * the slowest band of the last one (ms). */
+  private readonly rowWork = new Map<string, { work: Float64Array; slowest: number }>();
   readonly stats: EngineStats = { sent: 0, dropped: 0, restarts: 0, cancelled: 0 };
   private slots: Slot[];
   private queue: Job[] = [];
@@ -201,8 +212,11 @@ export class Engine {
     if (held) await held;
     const entry = catalog.scenes.find((s) => s.name === scene);
     const want = options.bands ?? 'auto';
-    const count = !entry?.bands ? 1 : want === 'auto' ? (width * height >= SPLIT_PIXELS ? this.size * BANDS_PER_WORKER : 1) : want;
-    const bands = splitRows(height, count);
+    const key = `${scene} ${width}×${height}`;
+    const learnt = want === 'auto' && !options.affinity ? this.rowWork.get(key) : undefined;
+    const perWorker = learnt && learnt.slowest < ONE_BAND_PER_WORKER_MS ? 1 : BANDS_PER_WORKER;
+    const count = !entry?.bands ? 1 : want === 'auto' ? (width * height >= SPLIT_PIXELS ? this.size * perWorker : 1) : want;
+    const bands = want === 'auto' ? balancedRows(height, count, learnt?.work) : splitRows(height, count);
     let done = 0;
     options.onProgress?.(0, bands.length);
     const replies = await Promise.all(
@@ -213,6 +227,15 @@ export class Engine {
         }),
       ),
     );
+    const bandMs = replies.map((r) => r.coreMs);
+    if (bands.length > 1 && !options.affinity) {
+      const times = bands.map((band, k) => ({ band, ms: bandMs[k] }));
+      const prior = this.rowWork.get(key)?.work;
+      // Delete first, so the map's order is the order of use (the oldest goes first).
+      this.rowWork.delete(key);
+      this.rowWork.set(key, { work: learnRows(height, prior, times), slowest: Math.max(...bandMs) });
+      if (this.rowWork.size > 64) this.rowWork.delete(this.rowWork.keys().next().value!);
+    }
     const images = replies[0].images.map((first, i) => {
       if (replies.length === 1) return first;
       const pixels = new Uint8ClampedArray(width * height * 4);
@@ -227,6 +250,8 @@ export class Engine {
       stats: mergeStats(replies.map((r) => r.stats)),
       coreMs: Math.max(...replies.map((r) => r.coreMs)),
       bands: bands.length,
+      bandRows: bands,
+      bandMs,
     };
   }
 
