@@ -6,17 +6,25 @@
 //! what a frame waits for when each band has a worker of its own.
 
 use glam::Vec3;
+use illum::catalog::{Screen, Session};
 use illum::geometry::teapot;
 use illum::image::Rows;
+use illum::measure::InstantClock;
 use illum::raster::{Options, Renderer, Shading};
 use illum::scene::plan;
 use illum::scene::polygon::PolygonScene;
 use std::time::Instant;
 
-const FRAMES: usize = 120;
+/// Frames per case; `TEAPOT_FRAMES` overrides (a few frames under a profiler).
+const FRAMES_DEFAULT: usize = 120;
 const SIDE: u32 = 512;
 
 fn main() {
+    let frames: usize = std::env::var("TEAPOT_FRAMES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .filter(|&n| n > 0)
+        .unwrap_or(FRAMES_DEFAULT);
     let mesh = teapot(10).expect("teapot");
     assert!(mesh.triangles.len() >= 6000);
     let scene = PolygonScene::default().scene();
@@ -24,14 +32,14 @@ fn main() {
     let material = scene.material_of(0).coefficients::<Vec3>();
     let mut renderer = Renderer::new(SIDE, SIDE, Rows::all(SIDE)).expect("renderer");
     println!(
-        "teapot: {} triangles, {SIDE}×{SIDE}, {FRAMES} frames each",
+        "teapot: {} triangles, {SIDE}×{SIDE}, {frames} frames each",
         mesh.triangles.len()
     );
     for shading in [Shading::Phong, Shading::Gouraud, Shading::Flat] {
-        let mut ms = Vec::with_capacity(FRAMES);
+        let mut ms = Vec::with_capacity(frames);
         let mut written = 0;
         let mut shaded = 0;
-        for _ in 0..FRAMES {
+        for _ in 0..frames {
             let start = Instant::now();
             renderer.clear();
             let stats = renderer
@@ -52,15 +60,15 @@ fn main() {
         println!(
             "{:<8} median {:7.3} ms   min {:7.3} ms   max {:7.3} ms   ({written} pixels written, {shaded} shaded)",
             shading.name(),
-            ms[FRAMES / 2],
+            ms[frames / 2],
             ms[0],
-            ms[FRAMES - 1]
+            ms[frames - 1]
         );
     }
     // Where a Phong frame's time goes besides the triangles: clearing the buffers and turning
     // the intensities into pixels.
     let (mut clear, mut draw, mut pixels) = (Vec::new(), Vec::new(), Vec::new());
-    for _ in 0..FRAMES {
+    for _ in 0..frames {
         let t0 = Instant::now();
         renderer.clear();
         let t1 = Instant::now();
@@ -86,9 +94,9 @@ fn main() {
     }
     println!(
         "phong frame: clear {:.3} ms, draw {:.3} ms, to pixels {:.3} ms (medians)",
-        clear[FRAMES / 2],
-        draw[FRAMES / 2],
-        pixels[FRAMES / 2]
+        clear[frames / 2],
+        draw[frames / 2],
+        pixels[frames / 2]
     );
     for count in [2u32, 4, 8] {
         let bands: Vec<Rows> = (0..count)
@@ -101,9 +109,9 @@ fn main() {
             .iter()
             .map(|&rows| Renderer::new(SIDE, SIDE, rows).expect("band renderer"))
             .collect();
-        let mut per_band = vec![Vec::with_capacity(FRAMES); bands.len()];
-        let mut sums = Vec::with_capacity(FRAMES);
-        for _ in 0..FRAMES {
+        let mut per_band = vec![Vec::with_capacity(frames); bands.len()];
+        let mut sums = Vec::with_capacity(frames);
+        for _ in 0..frames {
             let mut sum = 0.0;
             for (k, r) in renderers.iter_mut().enumerate() {
                 let start = Instant::now();
@@ -135,6 +143,45 @@ fn main() {
             "phong in {count} bands: sum median {:7.3} ms; bands {} ms",
             median(&mut sums),
             bands_ms.join(", ")
+        );
+    }
+
+    // The whole request as a worker runs it: the catalog entry with the bench's parameters
+    // (parse, check, the kept mesh and renderer, draw, pixels, stats), at the full screen and
+    // as the top half.
+    let mut session = Session::new(Box::new(InstantClock::new()));
+    let params = r#"{"mesh":"teapot","tessellation":10,"shading":"phong","illumination":{"ia":1,"material":{"ka":0.1,"kd":0.6,"ks":0.4,"ns":40},"lights":[{"type":"directional","direction":[0.6,-1,1.2],"intensity":1}]}}"#;
+    for (what, rows) in [
+        ("whole", None),
+        (
+            "top half",
+            Some(Rows {
+                begin: 0,
+                end: SIDE / 2,
+            }),
+        ),
+    ] {
+        let screen = Screen {
+            width: SIDE,
+            height: SIDE,
+            rows,
+        };
+        let mut ms: Vec<f64> = (0..frames)
+            .map(|_| {
+                let start = Instant::now();
+                std::hint::black_box(
+                    session
+                        .render("polygon-scene", params, &screen)
+                        .expect("render"),
+                );
+                start.elapsed().as_secs_f64() * 1e3
+            })
+            .collect();
+        ms.sort_by(f64::total_cmp);
+        println!(
+            "catalog request polygon-scene, {what}: median {:.3} ms, min {:.3} ms",
+            ms[frames / 2],
+            ms[0]
         );
     }
 }

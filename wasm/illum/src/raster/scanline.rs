@@ -82,11 +82,20 @@ fn first_column_right_of(v: &[DVec2; 3], c: &Crossing, ys: f64, width: u32) -> u
     let (a, b) = (v[c.upper], v[c.lower]);
     let f = |k: u32| (k as f64 + 0.5 - a.x) * (b.y - a.y) - (ys - a.y) * (b.x - a.x);
     let mut k = first_centre_at_or_after(c.x, width);
-    while k > 0 && f(k - 1) >= 0.0 {
+    // The rounded crossing lies within a column of the answer, so this takes one step or none;
+    // F grows monotonically along the row, so at most one of the two directions applies. (The
+    // first step is written out: a bare loop gets vectorised for long walks, and its set-up
+    // then costs several times the one step it nearly always takes.)
+    if k > 0 && f(k - 1) >= 0.0 {
         k -= 1;
-    }
-    while k < width && f(k) < 0.0 {
+        while k > 0 && f(k - 1) >= 0.0 {
+            k -= 1;
+        }
+    } else if k < width && f(k) < 0.0 {
         k += 1;
+        while k < width && f(k) < 0.0 {
+            k += 1;
+        }
     }
     k
 }
