@@ -76,7 +76,7 @@ test('sphere precision: every error is finite, the stable root beats the naive o
 });
 
 test('polyhedron: bounding sphere and front faces cut the triangle/plane tests, not the picture; watertight does not leak', async ({ page, problems }) => {
-  await page.goto('./#/59');
+  await page.goto('./#/60');
   const root = page.locator('[data-widget="ray-polyhedron"]');
   await expect(root).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
   await expect(root).toHaveAttribute('data-leaks', /watertight/);
@@ -93,5 +93,131 @@ test('polyhedron: bounding sphere and front faces cut the triangle/plane tests, 
   await root.locator('input[data-param=front_faces]').uncheck();
   await expect.poll(async () => total(await json(root, 'data-work'))).toBeGreaterThan(total(noSphere));
   expect(await canvasHash(page, image)).toBe(hash);
+  expect(problems.list).toEqual([]);
+});
+
+/** The setting each slide opens its widget in (slide 54 has a widget of its own: none). */
+const PRESET_OF: Record<number, string> = {
+  55: 'csg', 56: 'quadric', 62: 'patches', 57: 'quadratic', 58: 'far', 59: 'bounding-sphere', 60: 'front-faces', 61: 'inside-outside',
+};
+const state = async (root: Locator) => JSON.parse((await root.getAttribute('data-state')) ?? 'null');
+const link = (n: number, id: string, s: unknown) => `./#/${n}?${id}=${encodeURIComponent(JSON.stringify(s))}`;
+
+test('slides 55–62 each open their widget in the slide’s setting', async ({ page, problems }) => {
+  test.setTimeout(180_000);
+  const expected: Record<string, Record<string, unknown>> = {
+    csg: { surface: 'dice' }, quadric: { surface: 'ellipsoid' }, patches: { surface: 'teapot' }, quadratic: { distance: 100 }, far: { distance: 10000 },
+    'bounding-sphere': { bounding_sphere: true, front_faces: false }, 'front-faces': { bounding_sphere: true, front_faces: true },
+    'inside-outside': { point: [-1.5, 0.05], leak_mesh: 'cube', leak_precision: 'f32' },
+  };
+  for (const [n, key] of Object.entries(PRESET_OF)) {
+    await page.goto(`./#/${n}`);
+    await atSlide(page, Number(n));
+    const root = page.locator(`[data-widget="${WIDGET_OF[Number(n)]}"]`);
+    await expect(root).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
+    await expect(root).toHaveAttribute('data-preset', key);
+    await expect(root.locator('select[data-param=preset]')).toHaveValue(key);
+    await expect(root.locator('[data-role=point]')).not.toBeEmpty();
+    const s = await state(root);
+    for (const [k, v] of Object.entries(expected[key])) expect(s[k], `slide ${n}: ${k}`).toEqual(v);
+  }
+  expect(problems.list).toEqual([]);
+});
+
+test('a deep link wins over the slide’s setting and restores the extras’ settings', async ({ page, problems }) => {
+  // Slide 58 opens far away; a link asks for 1,000 radii.
+  await page.goto(link(58, 'sphere-precision', { distance: 1000 }));
+  let root = page.locator('[data-widget="sphere-precision"]');
+  await expect(root).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
+  expect((await state(root)).distance).toBe(1000);
+  await expect(root).toHaveAttribute('data-preset', '');
+  await expect(root.locator('select[data-param=distance]')).toHaveValue('1000');
+  // Slide 61: the tested point, the rule, the step and the leak test all come from the link.
+  const good = { point: [2, 0.5], rule: 'non_zero', step: 3, leak_mesh: 'tetrahedron', leak_precision: 'f64', front_faces: false };
+  await page.goto(link(61, 'ray-polyhedron', good));
+  root = page.locator('[data-widget="ray-polyhedron"]');
+  await expect(root).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
+  await expect(root).toHaveAttribute('data-leaks', /watertight/);
+  const s = await state(root);
+  for (const [k, v] of Object.entries(good)) expect(s[k], k).toEqual(v);
+  expect(await json(root, 'data-point')).toEqual([2, 0.5]);
+  await expect(root.locator('input[data-param=point-x]')).toHaveValue('2');
+  await expect(root.locator('select[data-param=rule]')).toHaveValue('non_zero');
+  await expect(root.locator('select[data-param=mesh]')).toHaveValue('tetrahedron');
+  await expect(root.locator('select[data-param=precision]')).toHaveValue('f64');
+  await expect(root.locator('input[data-param=front_faces]')).not.toBeChecked();
+  await expect(root).toHaveAttribute('data-step', '3');
+  expect((await json(root, 'data-leaks')).triangles).toBe(4);
+  // A bad field is named and keeps the slide's value.
+  await page.goto(link(61, 'ray-polyhedron', { point: [1, 'x'], leak_mesh: 'torus' }));
+  await expect(root.locator('[data-role=notice]')).toContainText('point');
+  await expect(root.locator('[data-role=notice]')).toContainText('leak_mesh');
+  await expect(root).toHaveAttribute('data-ready', 'true');
+  expect((await state(root)).point).toEqual([-1.5, 0.05]);
+  expect((await state(root)).leak_mesh).toBe('cube');
+  expect(problems.list).toEqual([]);
+});
+
+/** The even-odd test edge by edge, computed here: for edge i (vertex i to i + 1), whether it
+ * straddles the horizontal line through p (half-open: one end strictly above) and whether it
+ * crosses it right of p, with the running count. */
+function crossingSteps(p: [number, number], poly: [number, number][]) {
+  let count = 0;
+  return poly.map((a, i) => {
+    const b = poly[(i + 1) % poly.length];
+    const straddles = a[1] > p[1] !== b[1] > p[1];
+    const x = straddles ? a[0] + ((p[1] - a[1]) * (b[0] - a[0])) / (b[1] - a[1]) : NaN;
+    const crosses = straddles && x > p[0];
+    if (crosses) count++;
+    return { edge: i, from: a, to: b, straddles, crosses, crossings: count };
+  });
+}
+
+test('inside-outside: the core’s step list matches a crossing count made here, edge by edge', async ({ page, problems }) => {
+  await page.goto('./#/61');
+  const root = page.locator('[data-widget="ray-polyhedron"]');
+  await expect(root).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
+  const polygon = CATALOG.traces.find((t) => t.name === 'inside-outside')!.defaults.polygon as [number, number][];
+  for (const p of [[-1.5, 0.05], [0.3, 0.2], [2.8, 1.5], [1.5, -0.5]] as [number, number][]) {
+    await root.locator('input[data-param=point-x]').fill(String(p[0]));
+    await root.locator('input[data-param=point-y]').fill(String(p[1]));
+    await expect.poll(async () => json(root, 'data-point')).toEqual(p);
+    const mine = crossingSteps(p, polygon);
+    expect(await json(root, 'data-io-steps')).toEqual(mine);
+    const rows = root.locator('[data-role=io-steps] tbody tr');
+    await expect(rows).toHaveCount(polygon.length);
+    for (let i = 0; i < polygon.length; i++) {
+      await expect(rows.nth(i).locator('td').last()).toHaveText(String(mine[i].crossings));
+      await expect(rows.nth(i)).toHaveAttribute('data-crosses', String(mine[i].crosses));
+    }
+    await expect(root).toHaveAttribute('data-inside', String(mine[mine.length - 1].crossings % 2 === 1));
+  }
+  // The stepper walks the edges; each step is in the state.
+  await root.locator('.stepper button[data-role=first]').click();
+  await expect(root).toHaveAttribute('data-step', '0');
+  await root.locator('.stepper button[data-role=forward]').click();
+  await root.locator('.stepper button[data-role=forward]').click();
+  await expect(root).toHaveAttribute('data-step', '2');
+  expect((await state(root)).step).toBe(2);
+  await expect(root.locator('[data-role=io-steps] tbody tr').nth(2)).toHaveAttribute('data-current', '');
+  await expect(root.locator('[data-role=step-label]')).toContainText('edge 2');
+  expect(problems.list).toEqual([]);
+});
+
+test('global illumination is progressive: coarse previews come before the full frame', async ({ page, problems }) => {
+  await page.goto('./#/54');
+  const root = page.locator('[data-widget="global-illumination"]');
+  await expect(root).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
+  await page.evaluate(() => {
+    const el = document.querySelector('[data-widget="global-illumination"]') as HTMLElement;
+    const seen: string[] = [];
+    (window as unknown as { stages: string[] }).stages = seen;
+    new MutationObserver(() => seen.push(el.dataset.stage ?? '')).observe(el, { attributes: true, attributeFilter: ['data-stage'] });
+  });
+  await root.locator('select[data-param=paths]').selectOption('64');
+  await expect(root).toHaveAttribute('data-stage', '3/3', { timeout: 60_000 });
+  const stages = await page.evaluate(() => (window as unknown as { stages: string[] }).stages);
+  expect(stages.slice(0, 3)).toEqual(['1/3', '2/3', '3/3']);
+  expect((await json(root, 'data-work')).paths).toBe(64 * 160 * 120);
   expect(problems.list).toEqual([]);
 });

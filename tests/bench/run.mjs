@@ -10,7 +10,7 @@ import { fileURLToPath } from 'node:url';
 import { memoryStress } from './memory.mjs';
 
 const FRAMES = Number(process.env.BENCH_FRAMES ?? 120);
-// BENCH_ONLY=raycast,teapot runs only those sections (navigation, lambert, teapot, compare, raycast, memory).
+// BENCH_ONLY=raycast,teapot runs only those sections (navigation, lambert, teapot, compare, raycast, raytrace, memory).
 const ONLY = process.env.BENCH_ONLY?.split(',');
 const want = (section) => !ONLY || ONLY.includes(section);
 const JSON_OUT = process.argv.includes('--json');
@@ -357,6 +357,63 @@ try {
       : `three-mesh-bvh raycastFirst, same mesh and rays (${cast.peer.hits} hits): ${m(rate(peerCast))} Mrays/s (${fmt(peerCast)} frames) → ours/peer = ` +
           `${figures.raycast.ratio_one_worker}× with one worker, ${figures.raycast.ratio_all_workers}× with ${cast.workers}` +
           ` (best frames: ${figures.raycast.best_ratio_one_worker}× and ${figures.raycast.best_ratio_all_workers}×)`,
+  );
+  }
+
+  // 5b. Ray tracing: the raytrace widget's scene (mirror and glass spheres over a checkered
+  //     plane, three lights, depth limit 5) at 512×512, as the widget renders it: the coarse
+  //     frame (one ray per 8×8 pixels), then the full frame in bands over the pool. Time from the
+  //     request to the full frame; rays per second count every kind the stats list (primary,
+  //     shadow feelers, reflected, refracted) over the full frame's own time.
+  if (want('raytrace')) {
+  const rt = await openPage('#/36');
+  await rt.waitForFunction(() => document.querySelector('[data-widget=raytrace]')?.getAttribute('data-ready') === 'true');
+  const traced = await rt.evaluate(async ({ runs }) => {
+    const engine = window.illum.engine;
+    const base = (await engine.sanitize('raytrace', {})).value;
+    const g = Object.assign(document.createElement('canvas'), { width: 512, height: 512 }).getContext('2d');
+    const out = { first_full: [], coarse: [], full: [], rate: [], rays: null, bands: 0 };
+    for (let i = 0; i < runs + 1; i++) {
+      const t0 = performance.now();
+      const coarse = await engine.render('bench-raytrace', 'raytrace', { ...base, options: { ...base.options, block: 8 } }, 512, 512);
+      g.putImageData(new ImageData(coarse.images[0].pixels, 512, 512), 0, 0);
+      const t1 = performance.now();
+      const full = await engine.render('bench-raytrace', 'raytrace', { ...base, options: { ...base.options, block: 1 } }, 512, 512);
+      g.putImageData(new ImageData(full.images[0].pixels, 512, 512), 0, 0);
+      const t2 = performance.now();
+      const w = full.stats.work;
+      const rays = w.primary + w.shadow + w.reflection + w.refraction;
+      // The first run warms the session's geometry cache in every worker: not counted.
+      if (i === 0) continue;
+      out.first_full.push(t2 - t0);
+      out.coarse.push(t1 - t0);
+      out.full.push(t2 - t1);
+      out.rate.push(rays / ((t2 - t1) / 1000));
+      out.rays = { primary: w.primary, shadow: w.shadow, reflection: w.reflection, refraction: w.refraction, total: rays };
+      out.bands = full.bands;
+    }
+    return { ...out, workers: engine.size };
+  }, { runs: Number(process.env.BENCH_RAYTRACE_RUNS ?? 7) });
+  await rt.close();
+  const med = (xs) => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
+  figures.raytrace = {
+    width: 512,
+    height: 512,
+    time_to_first_full_frame: summary(traced.first_full),
+    coarse_frame: summary(traced.coarse),
+    full_frame: summary(traced.full),
+    rays_per_second_median: Math.round(med(traced.rate)),
+    rays_per_second_best: Math.round(Math.max(...traced.rate)),
+    rays: traced.rays,
+    workers: traced.workers,
+    bands: traced.bands,
+  };
+  const r = traced.rays;
+  say(
+    `ray tracing (raytrace, spheres scene) 512×512, ${traced.workers} workers in ${traced.bands} bands: first full frame ${fmt(figures.raytrace.time_to_first_full_frame)} runs ` +
+      `(coarse 8×8 ${figures.raytrace.coarse_frame?.median_ms.toFixed(1)} ms, full ${figures.raytrace.full_frame?.median_ms.toFixed(1)} ms median); ` +
+      `${r.total.toLocaleString('en')} rays (${r.primary} primary, ${r.shadow} shadow, ${r.reflection} reflected, ${r.refraction} refracted): ` +
+      `${(figures.raytrace.rays_per_second_median / 1e6).toFixed(2)} Mrays/s median, ${(figures.raytrace.rays_per_second_best / 1e6).toFixed(2)} best`,
   );
   }
 

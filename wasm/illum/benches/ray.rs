@@ -6,17 +6,22 @@
 //! - the teapot tessellated (6,320 triangles) at 128 × 128 primary rays, watertight against
 //!   Möller–Trumbore;
 //! - the teapot's 32 Bézier patches at 128 × 128 by Newton's method, with iterations per ray;
-//! - a CSG object (a capped cylinder through a ball minus a box) at 256 × 256.
+//! - a CSG object (a capped cylinder through a ball minus a box) at 256 × 256;
+//! - the Whitted tracer on the `raytrace` widget's built-in scene (mirror and glass spheres over
+//!   a checkered plane, three lights, depth limit 5) at 512 × 512, one thread: the coarse frame
+//!   (one ray per 8 × 8 pixels), the full frame, and rays per second counting every kind.
 
 use glam::{DVec3, Vec3};
 use illum::geometry::teapot;
+use illum::image::Rows;
 use illum::ray::counts::Counts;
 use illum::ray::sphere::{roots, Method};
 use illum::ray::{
-    Aabb, Csg, Intersect, PatchSettings, PatchSurface, Quadric, Ray, Ray64, Solid, Sphere,
-    TriangleMesh, TriangleTest,
+    Aabb, Csg, Geometry, Intersect, PatchSettings, PatchSurface, Quadric, Ray, Ray64, Solid,
+    Sphere, TraceOptions, TraceWork, Tracer, TriangleMesh, TriangleTest, World,
 };
 use illum::sample::Rng;
+use illum::scene::presets;
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -189,4 +194,43 @@ fn main() {
         s,
         &format!("{hits} hits"),
     );
+
+    whitted(512);
+}
+
+/// The Whitted tracer on the built-in spheres scene at `side × side`: the progressive coarse
+/// frame, then the full frame, with the rays of every kind it cast.
+fn whitted(side: u32) {
+    let scene = presets::spheres();
+    let geometry = Geometry::from_scene(&scene).expect("the built-in scene is valid");
+    let world = World::of_scene(&geometry, &scene);
+    for block in [8, 1] {
+        let tracer = Tracer::new(
+            &world,
+            &scene,
+            TraceOptions {
+                block,
+                ..TraceOptions::default()
+            },
+        );
+        let mut work = TraceWork::default();
+        let s = median(|| {
+            work = tracer.render(side, side, Rows::all(side)).1;
+        });
+        let rays = work.primary + work.shadow + work.reflection + work.refraction;
+        let what = if block == 1 {
+            "full frame"
+        } else {
+            "coarse 8×8"
+        };
+        report(
+            &format!("whitted {side}×{side} {what}"),
+            rays as usize,
+            s,
+            &format!(
+                "{} primary, {} shadow, {} reflected, {} refracted",
+                work.primary, work.shadow, work.reflection, work.refraction
+            ),
+        );
+    }
 }
