@@ -3,12 +3,14 @@
 //! a scene file, rendered to PNG. A scene with several images writes `FILE.png`, `FILE-1.png`, …
 //! A scene file with reflective, transparent, checkered or shadowing content is ray traced
 //! (`raytrace`), any other one drawn by the polygon renderer (`scene-file`); the JSON output
-//! holds the rays cast by kind and the passes left out with their reason.
+//! holds the rays cast by kind and the passes left out with their reason (for a scene file the
+//! polygon renderer draws: ray tracing itself, and the ray passes the scene would not need).
 
 use crate::Output;
 use illum::catalog::{Screen, Session};
 use illum::image::RgbaImage;
 use illum::measure::InstantClock;
+use illum::scene::{plan, Skipped};
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 
@@ -44,8 +46,33 @@ pub struct Args {
     pub json: bool,
 }
 
+/// What `--scene`, `--params` and `--shading` ask for: the catalog entry, its parameters, and
+/// the ray-tracing passes a scene file sent to the polygon renderer leaves out, with the reason.
+struct Request {
+    name: String,
+    params: Value,
+    not_traced: Vec<Skipped>,
+}
+
+/// Why a scene file goes to the polygon renderer: no ray, and the ray passes the plan finds it
+/// does not need (besides those the renderer reports itself).
+fn not_traced(scene: &illum::scene::Scene) -> Vec<Skipped> {
+    let p = plan(scene);
+    let mut v = vec![Skipped::new(
+        "ray tracing",
+        "nothing reflective, transparent, checkered or able to cast a shadow: drawn by the polygon renderer",
+    )];
+    match p.skipped.iter().find(|s| s.pass == "shadow feelers") {
+        Some(s) => v.push(s.clone()),
+        None => v.push(Skipped::new("shadow feelers", "nothing can block a light")),
+    }
+    v.extend(p.ray_skipped);
+    v
+}
+
 /// The catalog entry and parameters `--scene`, `--params` and `--shading` name.
-fn request(a: &Args) -> Result<(String, Value), String> {
+fn request(a: &Args) -> Result<Request, String> {
+    let mut not = Vec::new();
     let mut params: Value = serde_json::from_str(&a.params)
         .map_err(|e| format!("--params: not valid JSON ({})", short(&e.to_string())))?;
     if !params.is_object() {
@@ -69,7 +96,11 @@ fn request(a: &Args) -> Result<(String, Value), String> {
         if a.shading.is_some() {
             "scene-file".to_string()
         } else {
-            illum::catalog::renderer_for(&parsed).to_string()
+            let name = illum::catalog::renderer_for(&parsed);
+            if name == "scene-file" {
+                not = not_traced(&parsed);
+            }
+            name.to_string()
         }
     } else {
         a.scene.clone()
@@ -111,7 +142,11 @@ fn request(a: &Args) -> Result<(String, Value), String> {
         }
         params["shading"] = json!(method);
     }
-    Ok((name, params))
+    Ok(Request {
+        name,
+        params,
+        not_traced: not,
+    })
 }
 
 fn short(s: &str) -> &str {
@@ -119,7 +154,11 @@ fn short(s: &str) -> &str {
 }
 
 pub fn run(a: &Args) -> Result<Output, String> {
-    let (name, params) = request(a)?;
+    let Request {
+        name,
+        params,
+        not_traced,
+    } = request(a)?;
     check_out(&a.out)?;
     let mut session = Session::new(Box::new(InstantClock::new()));
     let start = std::time::Instant::now();
@@ -141,11 +180,17 @@ pub fn run(a: &Args) -> Result<Output, String> {
         "reflection": count("reflection"),
         "refraction": count("refraction"),
     });
-    let skipped = out
+    let mut skipped: Vec<Value> = out
         .stats
         .get("skipped")
+        .and_then(Value::as_array)
         .cloned()
-        .unwrap_or_else(|| json!([]));
+        .unwrap_or_default();
+    for s in not_traced {
+        if !skipped.iter().any(|k| k["pass"] == s.pass.as_str()) {
+            skipped.push(json!(s));
+        }
+    }
     Ok(Output {
         json: json!({
             "rays": rays,
