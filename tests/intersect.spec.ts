@@ -221,3 +221,24 @@ test('global illumination is progressive: coarse previews come before the full f
   expect((await json(root, 'data-work')).paths).toBe(64 * 160 * 120);
   expect(problems.list).toEqual([]);
 });
+
+test('the setting menu opens another slide’s example and puts the extras’ controls back', async ({ page, problems }) => {
+  await page.goto('./#/61');
+  const root = page.locator('[data-widget="ray-polyhedron"]');
+  await expect(root).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
+  await expect(root).toHaveAttribute('data-preset', 'inside-outside');
+  await root.locator('select[data-param=preset]').selectOption('bounding-sphere');
+  await expect(root).toHaveAttribute('data-preset', 'bounding-sphere');
+  await expect(root.locator('input[data-param=front_faces]')).not.toBeChecked();
+  const start = CATALOG.traces.find((t) => t.name === 'inside-outside')!.defaults.point as [number, number];
+  await expect.poll(async () => json(root, 'data-point')).toEqual(start);
+  await expect(root.locator('input[data-param=point-x]')).toHaveValue(String(start[0]));
+  await expect(root.locator('select[data-param=mesh]')).toHaveValue('icosphere');
+  // Moving the point is a setting of one's own; stepping through the edges is not.
+  await root.locator('.stepper button[data-role=forward]').click();
+  await expect(root).toHaveAttribute('data-preset', 'bounding-sphere');
+  await root.locator('input[data-param=point-x]').fill('1.5');
+  await expect(root).toHaveAttribute('data-preset', '');
+  await expect(root.locator('select[data-param=preset]')).toHaveValue('');
+  expect(problems.list).toEqual([]);
+});
