@@ -215,9 +215,9 @@ test('global illumination is progressive: coarse previews come before the full f
     new MutationObserver(() => seen.push(el.dataset.stage ?? '')).observe(el, { attributes: true, attributeFilter: ['data-stage'] });
   });
   await root.locator('select[data-param=paths]').selectOption('64');
-  await expect(root).toHaveAttribute('data-stage', '3/3', { timeout: 60_000 });
-  const stages = await page.evaluate(() => (window as unknown as { stages: string[] }).stages);
-  expect(stages.slice(0, 3)).toEqual(['1/3', '2/3', '3/3']);
+  const stages = () => page.evaluate(() => (window as unknown as { stages: string[] }).stages);
+  await expect.poll(stages, { timeout: 60_000 }).toContain('3/3');
+  expect((await stages()).slice(0, 3)).toEqual(['1/3', '2/3', '3/3']);
   expect((await json(root, 'data-work')).paths).toBe(64 * 160 * 120);
   expect(problems.list).toEqual([]);
 });

@@ -19,13 +19,17 @@ type Verdict = Extract<PolygonStep, { kind: 'verdict' }>;
 
 const pt = (p: [number, number]) => `(${p[0].toFixed(2)}, ${p[1].toFixed(2)})`;
 
-/** Why edge `e` does or does not count, in the slide's words. */
+/** Why edge `e` does or does not count, short enough for a table cell. */
 export function edgeReason(e: Edge): string {
-  if (!e.straddles) return 'both ends on one side of the ray’s line: no crossing';
-  if (e.on_edge) return 'the point lies on this edge';
-  const x = e.crossing_x === null ? '' : ` at x = ${e.crossing_x.toFixed(2)}`;
-  return e.crosses ? `straddles, crosses right of the point${x}: counts` : `straddles, but crosses left of the point${x}: the ray misses it`;
+  if (!e.straddles) return 'no straddle';
+  if (e.on_edge) return 'the point is on it';
+  const x = e.crossing_x === null ? '' : ` at x = ${num(e.crossing_x)}`;
+  return e.crosses ? `crosses right${x}: +1` : `crosses left${x}: not hit`;
 }
+
+/** A coordinate without trailing zeros (−2, 0.5, 2.95). */
+const num = (v: number) => String(Number(v.toFixed(2)));
+const short = (p: [number, number]) => `(${num(p[0])}, ${num(p[1])})`;
 
 export function mountInsideOutside(kit: Kit, ctx: WidgetContext, root: HTMLElement, box: HTMLElement, shared: Shared) {
   const entry = catalog.trace('inside-outside');
@@ -36,8 +40,8 @@ export function mountInsideOutside(kit: Kit, ctx: WidgetContext, root: HTMLEleme
   wrap.innerHTML = `<canvas class="is-io-canvas" role="img" aria-label="the concave polygon, the tested point and its test ray"></canvas>
     <div class="is-io-side"><div class="widget-controls" data-io="controls"></div><p class="is-io-verdict" data-role="verdict" aria-live="polite"></p></div>
     <div class="is-io-steps"><div data-io="transport"></div>
-      <div class="is-io-scroll" tabindex="0" role="region" aria-label="the steps of the inside-outside test"><table class="is-io-table" data-role="io-steps"><caption>the even-odd test, edge by edge</caption>
-      <thead><tr><th scope="col">edge</th><th scope="col">from → to</th><th scope="col">why</th><th scope="col">count</th></tr></thead><tbody></tbody></table></div></div>`;
+      <div class="is-io-scroll" tabindex="0" role="region" aria-label="the steps of the inside-outside test"><table class="is-io-table" data-role="io-steps"><caption>edge by edge (straddle: one end strictly above the point, the other not)</caption>
+      <thead><tr><th scope="col">edge</th><th scope="col">from → to</th><th scope="col">test</th><th scope="col">count</th></tr></thead><tbody></tbody></table></div></div>`;
   box.append(wrap);
   const canvas = wrap.querySelector<HTMLCanvasElement>('canvas')!;
   const body = wrap.querySelector('tbody')!;
@@ -140,7 +144,7 @@ export function mountInsideOutside(kit: Kit, ctx: WidgetContext, root: HTMLEleme
       ...edges.map((e) => {
         const tr = document.createElement('tr');
         tr.dataset.crosses = String(e.crosses);
-        for (const text of [String(e.edge), `${pt(e.from)} → ${pt(e.to)}`, edgeReason(e), String(r.rule === 'non_zero' ? e.winding : e.crossings)]) {
+        for (const text of [String(e.edge), `${short(e.from)}→${short(e.to)}`, edgeReason(e), String(r.rule === 'non_zero' ? e.winding : e.crossings)]) {
           const td = document.createElement('td');
           td.textContent = text;
           tr.append(td);
