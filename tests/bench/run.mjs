@@ -10,7 +10,7 @@ import { fileURLToPath } from 'node:url';
 import { memoryStress } from './memory.mjs';
 
 const FRAMES = Number(process.env.BENCH_FRAMES ?? 120);
-// BENCH_ONLY=raycast,teapot runs only those sections (navigation, lambert, teapot, multilight, arealight, raytrace, compare, raycast, memory; radiosity always runs).
+// BENCH_ONLY=raycast,teapot runs only those sections (navigation, lambert, teapot, multilight, arealight, raytrace, compare, raycast, radiosity, memory).
 const ONLY = process.env.BENCH_ONLY?.split(',');
 const want = (section) => !ONLY || ONLY.includes(section);
 const JSON_OUT = process.argv.includes('--json');
@@ -480,6 +480,7 @@ try {
   //    patches), solved in one worker as the radiosity widgets solve it (the stepped solve, the
   //    matrix kept for every solver of one geometry): form-factor and solve times per solver,
   //    and progressive refinement to 1 % relative error against the direct solution.
+  if (want('radiosity')) {
   await page.goto(`${base}#/1`);
   await page.waitForFunction(() => window.illum?.engine);
   figures.radiosity_cornell = await page.evaluate(async () => {
@@ -543,6 +544,7 @@ try {
   const pr = figures.radiosity_cornell.progressive_to_1_percent_1029;
   const fmt1 = (x) => (x.seconds === null ? `not reached (plateau ${x.plateau})` : `${x.seconds} s, ${x.shots} shots`);
   say(`radiosity, progressive refinement to 1 % at 1,029 elements: from the matrix ${fmt1(pr.from_matrix)}; with hemicube rows on demand ${fmt1(pr.hemicube_rows_on_demand)} (goal ≤ 1 s)`);
+  }
 
   // Memory: 10,000 random parameter changes across the widgets of a slide; the JS heap after a
   // collection and the workers' wasm memory, after a warm-up and at the end, and where the wasm
