@@ -394,8 +394,20 @@ impl Renderer {
         };
         let mut pixel_shadings = 0u64;
         let mut probe = self.probe.map(|x| (x, None));
+        let (band_top, band_bottom) = (self.rows.begin as f64, self.rows.end as f64);
         for (t, tri) in mesh.triangles.iter().enumerate() {
             let idx = tri.map(|i| i as usize);
+            // A band below the first one counts no per-triangle work (the first band does), so a
+            // triangle wholly above or below it can be passed over before any of that work: the
+            // test `fill` would make after it, made first.
+            if first == 0 {
+                if let [Some(a), Some(b), Some(c)] = idx.map(|i| screen[i]) {
+                    let (lo, hi) = (a.0.y.min(b.0.y).min(c.0.y), a.0.y.max(b.0.y).max(c.0.y));
+                    if hi < band_top || lo > band_bottom {
+                        continue;
+                    }
+                }
+            }
             let [va, vb, vc] = idx.map(|i| view[i]);
             let n_view = (vb - va).cross(vc - va);
             if n_view == Vec3::ZERO || !n_view.is_finite() {
