@@ -242,3 +242,39 @@ test('the setting menu opens another slide’s example and puts the extras’ co
   await expect(root.locator('select[data-param=preset]')).toHaveValue('');
   expect(problems.list).toEqual([]);
 });
+
+test('the path tracer’s and the patch root finder’s error against run time, the setting ringed', async ({ page, problems }) => {
+  test.setTimeout(120_000);
+  type CurveState = { name: string; marked: number; points: [number, number, number][] };
+  const curveOf = async (root: Locator) => (await json(root, 'data-curve')) as CurveState | null;
+  // Slide 54: RMSE against paths per pixel; Monte Carlo's error falls like 1/√N, so 64 times the
+  // paths (4 → 256) leave well under a third of the error.
+  await page.goto('./#/54');
+  const gi = page.locator('[data-widget="global-illumination"]');
+  await expect(gi).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
+  await expect.poll(async () => (await curveOf(gi))?.points.length ?? 0, { timeout: 60_000 }).toBe(9);
+  let c = (await curveOf(gi))!;
+  expect(c.name).toBe('path-samples');
+  const err = (k: number) => c.points.find((p) => p[0] === k)![1];
+  expect(err(256) / err(4)).toBeLessThan(1 / 3);
+  expect(c.points.every(([, e, s]) => Number.isFinite(e) && e > 0 && s >= 0)).toBe(true);
+  const paths = Number(await gi.locator('select[data-param=paths]').inputValue());
+  expect(c.points[c.marked][0]).toBe(paths);
+  await gi.locator('select[data-param=paths]').selectOption('64');
+  await expect.poll(async () => (await curveOf(gi))?.points[(await curveOf(gi))!.marked]?.[0]).toBe(64);
+  // Slide 62: the teapot's Newton tolerance; a tighter tolerance gives a smaller error in t. The
+  // plot is there only while the surface is the teapot.
+  await page.goto('./#/62');
+  const rs = page.locator('[data-widget="ray-surfaces"]');
+  await expect(rs).toHaveAttribute('data-ready', 'true', { timeout: 60_000 });
+  await expect.poll(async () => (await curveOf(rs))?.name ?? '', { timeout: 60_000 }).toBe('patch-tolerance');
+  await expect.poll(async () => (await curveOf(rs))!.points.length, { timeout: 30_000 }).toBeGreaterThanOrEqual(8);
+  c = (await curveOf(rs))!;
+  expect(err(1e-8)).toBeLessThan(err(1e-2));
+  const tol = Number(await rs.locator('select[data-param=tolerance]').inputValue());
+  expect(c.points[c.marked][0]).toBe(tol);
+  await expect(rs.locator('[data-role=curve-box]')).toBeVisible();
+  await rs.locator('select[data-param=surface]').selectOption('dice');
+  await expect(rs.locator('[data-role=curve-box]')).toBeHidden();
+  expect(problems.list).toEqual([]);
+});

@@ -16,6 +16,14 @@ export type Knob =
 /** A trace shown beside the picture: its catalog name and what the widget makes of it. */
 export type Extra = 'precision-curve' | 'inside-outside' | 'leaks';
 
+/** An experiment plotted beside the picture: its catalog name, the knob in words, and for a
+ * state the experiment's parameters and the setting to ring (null: no plot for this state). */
+export interface CurveSpec {
+  name: string;
+  knob: string;
+  ask: (s: Params) => { params: Params; setting: number } | null;
+}
+
 export interface Config {
   /** The catalog scene rendered. */
   scene: string;
@@ -29,6 +37,8 @@ export interface Config {
   presets?: Preset<Params>[];
   /** The frames before the full one, coarse first (e.g. fewer samples, one ray per block). */
   progressive?: (p: Params) => Params[];
+  /** The error against run time of what the scene approximates. */
+  curve?: CurveSpec;
 }
 
 /** The state fields an extra owns, each checked by the core as a field of a trace's parameters. */
@@ -52,6 +62,12 @@ export const CONFIGS: Record<string, Config> = {
       { kind: 'ladder', path: 'options.max_depth', label: 'depth limit', values: [1, 2, 3, 5, 8] },
     ],
     extras: [],
+    // The path tracer on this scene: its RMSE against paths per pixel and seconds.
+    curve: {
+      name: 'path-samples',
+      knob: 'paths per pixel',
+      ask: (s) => ({ params: { scene: s.scene, options: s.options }, setting: Number(s.paths) }),
+    },
     // One path per 4 × 4 pixels first, then one path per pixel, then the paths asked for.
     progressive: (p) => {
       const o = p.options as Params;
@@ -72,6 +88,12 @@ export const CONFIGS: Record<string, Config> = {
       { kind: 'toggle', path: 'options.shadows', label: 'shadow feelers' },
     ],
     extras: [],
+    // The teapot's patches: Newton's tolerance against the error in t and the time.
+    curve: {
+      name: 'patch-tolerance',
+      knob: 'Newton tolerance',
+      ask: (s) => (s.surface === 'teapot' ? { params: { tolerance: s.tolerance }, setting: Number(s.tolerance) } : null),
+    },
     presets: [
       {
         key: 'csg',

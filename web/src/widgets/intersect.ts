@@ -14,6 +14,7 @@ import { LinkState, withDefault, withDefaultAt } from '../ui/link-state';
 import { presetControl, presetOf, withPreset, type PresetControl } from '../ui/radiosity-presets';
 import type { MountFn, WidgetContext } from '../ui/registry';
 import { CONFIGS, OWN, STEP, type Config, type Knob, type Params } from './intersect-presets';
+import { mountCurves } from './intersect-curves';
 import { mountExtras } from './intersect-extras';
 import './intersect.css';
 
@@ -104,9 +105,11 @@ export function widget(id: string, cfg: Config): MountFn {
         <div data-role="chrome"></div>
         <div class="widget-controls is-controls" data-role="controls"></div>
         <div class="is-extras" data-role="extras"></div>
+        <div class="is-curves" data-role="curves"></div>
       </div>`,
     );
     const canvases = cfg.captions.map((_, k) => kit.q<HTMLCanvasElement>(`image${k ? k : ''}`));
+    const curves = mountCurves(kit, ctx, root, kit.q('curves'), id, cfg.curve);
     const { defaults, start } = startOf(cfg, root);
     let state: Params = structuredClone(start);
     const params = () => split(cfg, state).core;
@@ -159,6 +162,7 @@ export function widget(id: string, cfg: Config): MountFn {
       kit.report(structuredClone(state));
       presets?.sync(state);
       await Promise.all([render(), extras.update()]);
+      void curves.update(params());
     }
 
     function control(k: Knob): HTMLElement {
@@ -209,6 +213,7 @@ export function widget(id: string, cfg: Config): MountFn {
       build();
       extras.sync();
       await Promise.all([render(), extras.update()]);
+      void curves.update(params());
     })();
     void ready;
     return { state: () => structuredClone(state), destroy: () => kit.destroy() };
