@@ -174,7 +174,7 @@ test('displacement: the bump outline keeps its error A/√2, the displaced one c
 test('bump problems: each repair changes the picture, shadows and the back-side mask only take light away', async ({ page, problems }) => {
   const cases: [number, string, string, (before: string, after: string) => void][] = [
     [122, 'bump-grazing', 'parallax lookups', () => {}],
-    [126, 'bump-shadows', 'bump-shadow marches', () => {}],
+    [126, 'bump-shadows', 'horizon-map lookups', () => {}],
     [128, 'bump-back-side', '', () => {}],
     [124, 'bump-silhouette', '', (b, a) => expect(Number(/([\d,]+) triangles/.exec(a)![1].replace(/,/g, ''))).toBeGreaterThan(Number(/([\d,]+) triangles/.exec(b)![1].replace(/,/g, '')))],
   ];
@@ -198,6 +198,53 @@ test('bump problems: each repair changes the picture, shadows and the back-side 
     if (id === 'bump-silhouette') expect(after.mask).not.toBe(before.mask);
     check(statusBefore, statusAfter);
   }
+  expect(problems.list).toEqual([]);
+});
+
+test('bump shadows: the horizon map beside the march, its disagreement counted and its curves measured; a deep link restores the method', async ({ page, problems }) => {
+  await page.goto('./#/126');
+  let root = await ready(page, 'bump-shadows');
+  const img = '[data-widget="bump-shadows"] canvas[data-role=image]';
+  const compared = async () => JSON.parse((await root.getAttribute('data-horizon')) ?? 'null');
+  await expect(root).toHaveAttribute('data-horizon', /comparison/);
+  let a = await compared();
+  expect(a.directions).toBe(8);
+  const points = 256 * 256;
+  expect(a.comparison.points).toBe(points);
+  // The two agree on most of the field but not everywhere, and the count is on screen.
+  expect(a.comparison.disagree).toBeGreaterThan(0);
+  expect(a.comparison.disagree).toBeLessThan(0.2 * points);
+  const coarse = a.comparison.disagree;
+  await expect(root.locator('[data-role=disagree]')).toHaveText(a.comparison.disagree.toLocaleString('en'));
+  expect(a.build_ms).toBeGreaterThan(0);
+  expect(a.march_ms).toBeGreaterThan(a.horizon_ms);
+  await root.locator('input[data-param=repaired]').check();
+  await expect(root.locator('[data-role=status]')).toContainText('horizon-map lookups');
+  const byHorizon = await picture(page, img);
+  await root.locator('select[data-param=shadow_method]').selectOption('march');
+  await expect(root.locator('[data-role=status]')).toContainText('bump-shadow marches');
+  await expect(root.locator('[data-role=status]')).not.toContainText('horizon-map lookups');
+  const byMarch = await picture(page, img);
+  // The same shadows up to their edges: the mean grey within a few percent.
+  expect(Math.abs(byHorizon.mean - byMarch.mean)).toBeLessThan(0.05 * byMarch.mean);
+  await root.locator('select[data-param=horizon_directions]').selectOption('32');
+  await expect.poll(async () => (await compared()).directions).toBe(32);
+  a = await compared();
+  // The light lies between two of the 8 stored azimuths; 32 bring it close to one.
+  expect(a.comparison.disagree).toBeLessThan(coarse);
+  expect(a.comparison.disagree).toBeLessThan(0.05 * points);
+  // Both curves, each over k = 4, 8, 16, 32; more azimuths do not shade worse.
+  await expect(root).toHaveAttribute('data-horizon-curves', '4,4', { timeout: 60_000 });
+  const curves = JSON.parse((await root.getAttribute('data-horizon-curve'))!);
+  const build = curves['bump-horizon-build'].points;
+  expect(build.map((p: { setting: number }) => p.setting)).toEqual([4, 8, 16, 32]);
+  expect(build[3].error).toBeLessThanOrEqual(build[0].error);
+  expect(build[3].seconds).toBeGreaterThan(build[0].seconds);
+  await page.goto(`./#/126?bump-shadows=${encodeURIComponent(JSON.stringify({ repaired: true, shadow_method: 'horizon_map', horizon_directions: 16 }))}`);
+  root = await ready(page, 'bump-shadows');
+  await expect(root.locator('select[data-param=horizon_directions]')).toHaveValue('16');
+  await expect(root.locator('select[data-param=shadow_method]')).toHaveValue('horizon_map');
+  await expect.poll(async () => (await compared())?.directions).toBe(16);
   expect(problems.list).toEqual([]);
 });
 

@@ -258,6 +258,58 @@ test('the German slide (108) names the spaces in German; arrow keys move the pro
   expect(problems.list).toEqual([]);
 });
 
+test('the German slide (108): every label of its widget is German, the English slide (105) keeps its own', async ({ page, problems }) => {
+  await open(page, 108, 'texture-dt');
+  const root = page.locator(W('texture-dt'));
+  const options = await root.locator('select[data-param=filter] option').allTextContents();
+  expect(options).toEqual(['nächster Texel', 'bilinear', 'Mip-Map (trilinear)', 'Summentabelle (SAT)', 'exakter Mittelwert']);
+  // The six coefficients of M_T, each named by what it does, on screen and for a screen reader.
+  const names = await root.locator('.mp-controls .control-name').allTextContents();
+  expect(names).toEqual(['Filter', 'au (Anteil von s an u)', 'bu (Anteil von t an u)', 'cu (Verschiebung von u)', 'av (Anteil von s an v)', 'bv (Anteil von t an v)', 'cv (Verschiebung von v)']);
+  const aria = await root.locator('.mp-controls [data-param]').evaluateAll((els) => els.map((e) => e.getAttribute('aria-label')));
+  expect(aria).toEqual(['Texturfilter', 'M_T-Koeffizient a u', 'M_T-Koeffizient b u', 'M_T-Koeffizient c u', 'M_T-Koeffizient a v', 'M_T-Koeffizient b v', 'M_T-Koeffizient c v']);
+  for (const label of await root.locator('canvas').evaluateAll((els) => els.map((e) => e.getAttribute('aria-label')))) expect(label).toContain('klicken oder ziehen');
+  // The status line, with the core's skipped work in German (the slide's mip-map magnifies
+  // near the eye: no second mip level there).
+  expect((await attr(page, 'texture-dt', 'data-state')).filter).toBe('mipmap');
+  const status = root.locator('[data-role=status]');
+  await expect(status).toContainText('ausgelassen: zweite Mip-Stufe');
+  await expect(status).toContainText('Bild');
+  const text = (await root.locator('.mp').innerText()).toLowerCase();
+  for (const english of ['nearest', 'summed-area', 'exact average', 'skipped', 'rays', 'texel reads', 'frame', 'footprint is', 'click or drag']) expect(text).not.toContain(english);
+  await open(page, 105, 'texture-principle');
+  const en = await page.locator(`${W('texture-principle')} select[data-param=filter] option`).allTextContents();
+  expect(en).toContain('nearest');
+  await expect(page.locator(`${W('texture-principle')} [data-role=status]`)).toContainText('rays for');
+  expect(problems.list).toEqual([]);
+});
+
+test('anti-aliasing (112) while dragging: the four filtered pictures first, the exact average after; the view\'s minification ringed', async ({ page, problems }) => {
+  await open(page, 112, 'texture-filter');
+  const root = page.locator(W('texture-filter'));
+  const st = await attr(page, 'texture-filter', 'data-stats');
+  expect(st.exact).toBe(true);
+  // The ring sits on the ladder's setting nearest (log scale) to the picture centre's footprint.
+  const ladder = [1.0, 1.5, 2.5, 3.7, 6.3, 10.0, 15.7, 25.0, 39.7, 63.0, 100.0];
+  const m = st.centre_minification;
+  const nearest = ladder.reduce((a, b) => (Math.abs(Math.log(b / m)) < Math.abs(Math.log(a / m)) ? b : a));
+  await expect(root).toHaveAttribute('data-ringed', String(nearest), { timeout: 120_000 });
+  const slider = root.locator('input[data-param=tilt_deg]');
+  const fast: number[] = [];
+  for (let k = 0; k < 6; k++) {
+    await slider.fill(String(40 + 5 * k));
+    await expect.poll(async () => Number(await root.getAttribute('data-fast-ms'))).toBeGreaterThan(0);
+    fast.push(Number(await root.getAttribute('data-fast-ms')));
+    await root.evaluate((r) => delete r.dataset.fastMs);
+  }
+  // Then the full frame of the last setting, with its reference and differences.
+  await expect.poll(async () => (await attr(page, 'texture-filter', 'data-state')).tilt_deg).toBe(65);
+  await expect.poll(async () => (await attr(page, 'texture-filter', 'data-stats')).methods[0].rmse).not.toBeNull();
+  await expect(root.locator('canvas.mp-stale')).toHaveCount(0);
+  console.log(`texture-filter quick frames (ms): ${fast.map((x) => x.toFixed(1)).join(', ')}`);
+  expect(problems.list).toEqual([]);
+});
+
 test('inverse transformation (109): the pixel footprint is the pixel corners traced back onto the plane', async ({ page, problems }) => {
   await open(page, 109, 'texture-inverse');
   const a = await attr(page, 'texture-inverse', 'data-probe');

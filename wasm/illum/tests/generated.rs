@@ -135,7 +135,7 @@ fn typescript() -> String {
         // Surface detail: the mapping scenes' parameters and what the bump slides read back.
         scene::mapping::MappingObject, scene::mapping::Orbit, scene::mapping::LightAngles,
         scene::detail::ImageSource, scene::detail::TextureSpec, scene::detail::SolidSpec,
-        scene::detail::BumpSpec, scene::detail::BumpRepairs, scene::detail::EnvironmentSource,
+        scene::detail::BumpSpec, scene::detail::BumpRepairs, scene::detail::ShadowMethod, scene::detail::EnvironmentSource,
         scene::detail::MapKind, scene::detail::EnvironmentSpec, scene::detail::Layer,
         scene::detail::DisplacementSpec, scene::detail::SceneMaterial,
         texture::TextureSurface, texture::Wrap, texture::solid::Solid, texture::solid::Wood,
@@ -167,7 +167,7 @@ fn typescript() -> String {
         catalog::CylinderAnswer, catalog::FootprintProbe, catalog::FootprintAnswer,
         catalog::BumpMaps, catalog::BumpMapStats, catalog::DisplacementCompare,
         catalog::DisplacementStats, catalog::BumpProbe, catalog::BumpAnswer,
-        catalog::ImageCheck, catalog::ImageInfo,
+        catalog::ImageCheck, catalog::ImageInfo, catalog::HorizonAnswer,
     );
     // A type listed twice (by two parts of the lecture that both use it) is declared once; two
     // different declarations of one name are left for tsc to refuse.

@@ -1,7 +1,8 @@
 // bump-problem: the problems of bump mapping, each on the scene the core makes for it, with a
 // toggle from the artefact to its repair — parallax lookup at grazing angles, displacement
 // mapping for the silhouette, the height field marched towards the light for the bumps' own
-// shadows, the geometric normal's terminator kept for light on the back side. Drag to move the
+// shadows (by a precomputed horizon map, or marched per pixel; bump-shadows-view.ts compares the
+// two), the geometric normal's terminator kept for light on the back side. Drag to move the
 // light; at grazing angles the view's elevation is a slider.
 
 import * as catalog from '../engine/catalog';
@@ -9,6 +10,7 @@ import type { LightAngles, MappingScene } from '../engine/generated/core';
 import { select, slider, toggle } from '../ui/controls';
 import { Kit } from '../ui/kit';
 import type { MountFn } from '../ui/registry';
+import { DIRECTIONS, METHODS, SHADOWS_HTML, shadowControls, shadowsPanel, type ShadowMethod } from './bump-shadows-view';
 import { attachSceneView, edited, showFrame, SIDE, workLine } from './detail-view';
 import './detail.css';
 
@@ -18,7 +20,7 @@ const PROBLEMS: Record<Problem, { scene: string; title: string; repair: string; 
   grazing: { scene: 'bump-grazing', title: 'grazing angles', repair: 'parallax: read the map where the view ray meets the bumps' },
   silhouette: { scene: 'bump-silhouette', title: 'wrong silhouette', repair: 'displacement mapping: move the vertices instead' },
   // The preset's light (10° up) shadows whole cells; a little higher the shadows stay short.
-  shadows: { scene: 'bump-shadows', title: 'missing bump shadows', repair: 'bump shadows: march the height field towards the light', light: { azimuth_deg: -90, elevation_deg: 25 } },
+  shadows: { scene: 'bump-shadows', title: 'missing bump shadows', repair: 'bump shadows: the height field hides the light', light: { azimuth_deg: -70, elevation_deg: 25 } },
   'back-side': { scene: 'bump-back-side', title: 'light on the back side', repair: "no light where the geometric normal faces away (n·L ≤ 0)" },
 };
 const NAMES = Object.keys(PROBLEMS) as Problem[];
@@ -31,6 +33,9 @@ interface State {
   light: LightAngles;
   /** The view's elevation above the plane (grazing angles only). */
   view_elevation_deg: number;
+  /** How the bump shadows are found, and the horizon map's azimuths (missing shadows only). */
+  shadow_method: ShadowMethod;
+  horizon_directions: number;
 }
 
 /** The scene of `s`: the problem's preset with its repair switched on or off. */
@@ -40,6 +45,10 @@ function sceneOf(base: MappingScene, s: State): MappingScene {
     const bump = m.material.bump;
     if (!bump) return;
     if (s.problem === 'grazing') m.orbit.elevation_deg = s.view_elevation_deg;
+    if (s.problem === 'shadows') {
+      bump.repairs.shadow_method = s.shadow_method;
+      bump.repairs.horizon_directions = s.horizon_directions;
+    }
     if (!s.repaired) return;
     if (s.problem === 'grazing') bump.repairs.parallax = true;
     if (s.problem === 'shadows') bump.repairs.bump_shadows = true;
@@ -67,6 +76,7 @@ export function bumpProblem(fixed: Problem | null): MountFn {
         <div class="dv-side">
           <div class="widget-controls dv-controls" data-role="controls"></div>
           <p class="dv-readout" data-role="about"></p>
+          ${SHADOWS_HTML}
         </div>
       </div>`,
     );
@@ -76,7 +86,9 @@ export function bumpProblem(fixed: Problem | null): MountFn {
     const first: Problem = fixed ?? 'grazing';
     let base: MappingScene = catalog.defaults(catalog.scene(PROBLEMS[first].scene));
     const lightOf = (p: Problem) => PROBLEMS[p].light ?? base.light;
-    let state: State = { problem: first, repaired: false, light: lightOf(first), view_elevation_deg: base.orbit.elevation_deg };
+    let state: State = { problem: first, repaired: false, light: lightOf(first), view_elevation_deg: base.orbit.elevation_deg, shadow_method: 'horizon_map', horizon_directions: 8 };
+    const horizonPanel = shadowsPanel(kit, ctx, root, id);
+    let shadowEls: HTMLElement[] = [];
     let repairToggle: ReturnType<typeof toggle> | null = null;
     let elevation: ReturnType<typeof slider> | null = null;
     const elevationRange = { min: 2, max: 80 };
@@ -86,6 +98,8 @@ export function bumpProblem(fixed: Problem | null): MountFn {
       about.textContent = state.repaired ? `Repaired — ${p.repair}.` : `The artefact: ${p.title}. Tick the repair to compare.`;
       repairToggle?.el.querySelector('.control-name')?.replaceChildren(`repair: ${p.repair}`);
       if (elevation) elevation.el.style.display = state.problem === 'grazing' ? '' : 'none';
+      for (const el of shadowEls) el.style.display = state.problem === 'shadows' ? '' : 'none';
+      horizonPanel.show(state.problem === 'shadows');
     }
 
     async function frame(report = true) {
@@ -99,6 +113,7 @@ export function bumpProblem(fixed: Problem | null): MountFn {
       kit.status(workLine(r, ms));
       root.dataset.shown = `${state.problem}:${state.repaired}`;
       kit.frame(ms, state);
+      if (state.problem === 'shadows') await horizonPanel.update(sceneOf(base, { ...state, repaired: false }), SIDE);
     }
 
     function buildControls() {
@@ -121,7 +136,8 @@ export function bumpProblem(fixed: Problem | null): MountFn {
         state.view_elevation_deg = v;
         void frame();
       });
-      controls.append(repairToggle.el, elevation.el);
+      shadowEls = shadowControls(state, () => void frame());
+      controls.append(repairToggle.el, elevation.el, ...shadowEls);
     }
 
     kit.onDestroy(
@@ -142,7 +158,7 @@ export function bumpProblem(fixed: Problem | null): MountFn {
         else if (raw.problem !== state.problem) problems.push(`problem (kept ${state.problem})`);
       }
       base = catalog.defaults(catalog.scene(PROBLEMS[state.problem].scene));
-      const restored = await kit.restore<MappingScene>(PROBLEMS[state.problem].scene, ['problem', 'repaired', 'view_elevation_deg']);
+      const restored = await kit.restore<MappingScene>(PROBLEMS[state.problem].scene, ['problem', 'repaired', 'view_elevation_deg', 'shadow_method', 'horizon_directions']);
       if (kit.destroyed) return;
       state.light = raw.light === undefined ? lightOf(state.problem) : restored.params.light;
       state.view_elevation_deg = base.orbit.elevation_deg;
@@ -150,6 +166,11 @@ export function bumpProblem(fixed: Problem | null): MountFn {
       const e = restored.own.view_elevation_deg;
       if (typeof e === 'number' && e >= elevationRange.min && e <= elevationRange.max) state.view_elevation_deg = e;
       else if (e !== undefined) problems.push(`view_elevation_deg (must be in [${elevationRange.min}, ${elevationRange.max}])`);
+      const { shadow_method: m, horizon_directions: k } = restored.own;
+      if (METHODS.some((o) => o.value === m)) state.shadow_method = m as ShadowMethod;
+      else if (m !== undefined) problems.push('shadow_method (must be march or horizon_map)');
+      if (typeof k === 'number' && DIRECTIONS.includes(k)) state.horizon_directions = k;
+      else if (k !== undefined) problems.push(`horizon_directions (must be one of ${DIRECTIONS.join(', ')})`);
       kit.showProblems([...problems, ...restored.problems]);
       buildControls();
       await frame(false);

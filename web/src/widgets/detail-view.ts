@@ -90,6 +90,7 @@ export function workLine(r: RenderResult, ms: number): string {
     ['bump lookups', w.bump_lookups],
     ['parallax lookups', w.parallax_lookups],
     ['bump-shadow marches', w.shadow_marches],
+    ['horizon-map lookups', w.horizon_lookups],
     ['texture samples', w.texture_samples],
     ['layer lookups', w.layer_lookups],
     ['environment lookups', w.environment_lookups],

@@ -42,6 +42,13 @@ export const FILTER_PRESETS: Record<string, Config> = {
       st.methods
         .map((m: Params) => `${NAME[m.method]} RMSE ${num(m.rmse, 4)} in ${num(m.ms, 2)} ms${m.levels_never_sampled === null ? '' : ` (mip levels never sampled: ${m.levels_never_sampled})`}`)
         .join(' · ') + ` · exact ${num(st.reference_ms, 1)} ms over ${count(st.covered_pixels)} pixels`,
+    // While a control moves, the four filtered pictures come first (milliseconds); the exact
+    // average and the differences follow (the core keeps the exact average of each view).
+    progressive: {
+      fast: (p) => ({ ...p, exact: false }),
+      pictures: [1, 3, 5, 7],
+      status: (st) => `${st.methods.map((m: Params) => `${NAME[m.method]} ${num(m.ms, 2)} ms`).join(' · ')} · the exact average follows…`,
+    },
     probe: {
       trace: 'texture-footprint',
       on: [0, 1, 3, 5, 7],
@@ -60,8 +67,12 @@ export const FILTER_PRESETS: Record<string, Config> = {
       }),
     },
     plot: {
-      experiments: METHODS.map((m) => ({ name: `texfilter-${m}`, label: NAME[m], colour: COLOUR[m] })),
+      experiments: METHODS.map((m) => ({ name: `texfilter-${m}`, label: NAME[m], colour: COLOUR[m], marked: true })),
       params: {},
+      // The curves run over the minification M; the view's own is the footprint at its centre.
+      mark: (_p, st) => st?.centre_minification ?? undefined,
+      nearest: true,
+      ringLabel: (m, ringed) => `; ringed: M = ${ringed ?? '–'}, nearest the picture centre's ${num(m, 1)} texels per pixel`,
       x: 'ms',
       y: 'RMSE',
     },

@@ -16,6 +16,42 @@ const filter = (path: string): ControlSpec => ({
   options: ['nearest', 'bilinear', 'mipmap', 'sat', 'reference'].map((m) => ({ value: m, text: m === 'sat' ? 'summed-area table' : m === 'reference' ? 'exact average' : m })),
 });
 
+// The German slide: every word of the widget in German, the core's phrases looked up (an
+// unknown one stays as the core wrote it).
+const MT_DE: [string, string][] = [
+  ['a_u', 'a<sub>u</sub> <small>(Anteil von s an u)</small>'],
+  ['b_u', 'b<sub>u</sub> <small>(Anteil von t an u)</small>'],
+  ['c_u', 'c<sub>u</sub> <small>(Verschiebung von u)</small>'],
+  ['a_v', 'a<sub>v</sub> <small>(Anteil von s an v)</small>'],
+  ['b_v', 'b<sub>v</sub> <small>(Anteil von t an v)</small>'],
+  ['c_v', 'c<sub>v</sub> <small>(Verschiebung von v)</small>'],
+];
+const FILTER_DE: Record<string, string> = { nearest: 'nächster Texel', bilinear: 'bilinear', mipmap: 'Mip-Map (trilinear)', sat: 'Summentabelle (SAT)', reference: 'exakter Mittelwert' };
+const PHRASES_DE: Record<string, string> = {
+  'second mip level': 'zweite Mip-Stufe',
+  'the footprint is at most one texel (magnification)': 'Footprint höchstens ein Texel: Vergrößerung',
+  'the footprint is at or beyond the coarsest level': 'Footprint so groß wie die gröbste Stufe oder größer',
+  "the footprint matches the level's texel size exactly": 'Footprint genau so groß wie ein Texel der Stufe',
+  'interpolating a table corner': 'Interpolation einer Tabellenecke',
+  'the corner lies on the texel grid': 'die Ecke liegt auf dem Texelraster',
+  'revisiting texels of repeated periods': 'wiederholte Perioden erneut lesen',
+  "the box is wider than the texture: each texel's weight is its whole coverage": 'das Rechteck ist breiter als die Textur: jedes Texel zählt mit seiner ganzen Überdeckung',
+  'clipping a texel cell against the footprint': 'Clipping einer Texelzelle am Footprint',
+  'the cell lies wholly inside the parallelogram': 'die Zelle liegt ganz im Parallelogramm',
+  'the ray misses the surface': 'der Strahl verfehlt die Fläche',
+  'M_T maps the texel off the surface': 'M_T bildet das Texel neben die Fläche ab',
+  'the point is behind the eye': 'der Punkt liegt hinter dem Auge',
+};
+const de = (phrase: string) => PHRASES_DE[phrase] ?? phrase;
+const countDe = (n: number) => n.toLocaleString('de-DE');
+const MT_GERMAN: ControlSpec[] = MT_DE.map(([k, label]) => ({ ...mt(k, label), aria: `M_T-Koeffizient ${k.replace('_', ' ')}` }));
+const FILTER_GERMAN: ControlSpec = {
+  ...filter('filter'),
+  label: 'Filter',
+  aria: 'Texturfilter',
+  options: Object.entries(FILTER_DE).map(([value, text]) => ({ value, text })),
+};
+
 const SPACES = ['texture', 'surface', 'screen'] as const;
 const ENGLISH = ['texture space', 'object space', 'image space'];
 const GERMAN = ['Textur-Raum', 'Objekt-Raum', 'Bild-Raum'];
@@ -29,7 +65,7 @@ function chainView(a: Params, words: string[]): ProbeView {
     [`${words[2]} (x, y)`, vec(a.screen, 1)],
   ];
   const miss = a.steps.find((s: Params) => s.kind === 'miss');
-  if (miss) rows.push(['', miss.reason]);
+  if (miss) rows.push(['', words === GERMAN ? de(miss.reason) : miss.reason]);
   const marks = (a.marks as ([number, number] | null)[]).flatMap((m, k) => (m ? [{ on: k, points: [m], colour: '#ff5fa2' }] : []));
   if (a.footprint) marks.push({ on: 0, points: a.footprint, colour: '#7bd88f' });
   return { rows, marks };
@@ -44,9 +80,14 @@ function chain(words: string[], controls: ControlSpec[], from: 0 | 2 = 0): Confi
     controls,
     status: (st) =>
       (german
-        ? `det M_T ${num(st.determinant)} · ${count(st.inverse.rays)} Strahlen für ${count(st.inverse.covered)} bedeckte Pixel · ${count(st.inverse.filter.texel_reads)} gelesene Texel`
+        ? `det M_T ${num(st.determinant)} · ${countDe(st.inverse.rays)} Strahlen für ${countDe(st.inverse.covered)} bedeckte Pixel · ${countDe(st.inverse.filter.texel_reads)} gelesene Texel`
         : `det M_T ${num(st.determinant)} · ${count(st.inverse.rays)} rays for ${count(st.inverse.covered)} covered pixels · ${count(st.inverse.filter.texel_reads)} texel reads`) +
-      (st.inverse.filter.skipped.length ? ` · skipped: ${st.inverse.filter.skipped.map((s: Params) => `${s.work} ×${count(s.count)} (${s.reason})`).join(', ')}` : ''),
+      (!st.inverse.filter.skipped.length
+        ? ''
+        : german
+          ? ` · ausgelassen: ${st.inverse.filter.skipped.map((s: Params) => `${de(s.work)} ×${countDe(s.count)} (${de(s.reason)})`).join(', ')}`
+          : ` · skipped: ${st.inverse.filter.skipped.map((s: Params) => `${s.work} ×${count(s.count)} (${s.reason})`).join(', ')}`),
+    ...(german ? { words: { probeHint: 'klicken oder ziehen, um ein Pixel abzufragen, oder die Sonde mit den Pfeiltasten bewegen', frame: 'Bild', core: 'Kern' } } : {}),
     probe: {
       trace: 'texture-chain-probe',
       // The first picture listed is the one probed at the start.
@@ -77,7 +118,7 @@ export const TEXTURE_PRESETS: Record<string, Config> = {
       `texture: ${count(st.texture.triangles)} triangles, ${count(st.texture.work.texture_samples)} texture samples, ${num(st.texture.ms, 2)} ms`,
   },
   'texture-principle': chain(ENGLISH, [filter('filter'), MT[0], MT[4]]),
-  'texture-dt': chain(GERMAN, [{ ...filter('filter'), label: 'Filter' }, ...MT]),
+  'texture-dt': chain(GERMAN, [FILTER_GERMAN, ...MT_GERMAN]),
   'texture-inverse': chain(ENGLISH, [filter('filter'), MT[0], MT[4]], 2),
   'texture-scan': {
     entry: 'texture-scan',

@@ -6,13 +6,13 @@
 // engine and shows its answers.
 
 import * as catalog from '../engine/catalog';
-import type { Curve } from '../engine/generated/core';
+import type { RenderResult } from '../engine/client';
 import type { Image } from '../engine/protocol';
 import { onDrag, pointerLocal } from '../ui/canvas';
 import { offered, select, slider, toggle } from '../ui/controls';
 import { Kit } from '../ui/kit';
-import { Plot } from '../ui/plot';
 import type { MountFn } from '../ui/registry';
+import { curvesPanel } from './mapping-plot';
 import { getPath, layout, paint, setPath, showRows, type Mark } from './mapping-view';
 import './mapping.css';
 
@@ -36,6 +36,8 @@ export interface ControlSpec {
   /** A toggle's values when on and off (default true and false). */
   on?: unknown;
   off?: unknown;
+  /** The control's accessible name (default: its path). */
+  aria?: string;
 }
 
 export interface ProbeView {
@@ -70,11 +72,21 @@ export interface Config {
     /** `marked`: the experiment whose ladder the current setting is on. */
     experiments: { name: string; label: string; colour: string; marked?: boolean }[];
     params: unknown;
-    /** The current setting, ringed on the curves. */
-    mark?: (p: Params) => number;
+    /** The current setting, ringed on the curves (from the parameters or the frame's stats). */
+    mark?: (p: Params, stats: Params) => number | undefined;
+    /** Ring the ladder's nearest setting (log scale) instead of an equal one. */
+    nearest?: boolean;
+    /** The caption's words for the ring. */
+    ringLabel?: (setting: number, ringed: number | undefined) => string;
     x: string;
     y: string;
   };
+  /** A quick frame first (the parameters `fast` gives), its images shown on `pictures`, while
+   * the full frame follows; a quick answer with every picture (the core kept the slow part) is
+   * the full frame. */
+  progressive?: { fast: (p: Params) => Params; pictures: number[]; status: (stats: Params, p: Params) => string };
+  /** The widget's own words in another language (the German slide). */
+  words?: { probeHint: string; frame: string; core: string };
 }
 
 export function widget(id: string, cfg: Config): MountFn {
@@ -122,23 +134,44 @@ export function widget(id: string, cfg: Config): MountFn {
           const isOn = JSON.stringify(value) === JSON.stringify(on);
           box.append(toggle(c.path, c.label, isOn, (v) => set(structuredClone(v ? on : 'off' in c ? c.off : false))).el);
         }
+        if (c.aria) box.lastElementChild?.querySelector(`[data-param="${c.path}"]`)?.setAttribute('aria-label', c.aria);
       }
     }
 
+    let seq = 0;
     async function frame() {
       const t0 = performance.now();
       const [w, h] = cfg.size;
-      const main = kit.call(ctx.engine.render(id, cfg.entry, params, w, h, { onProgress: (d, t) => kit.progress(d, t, id) }));
+      const mine = ++seq;
+      const pr = cfg.progressive;
+      let r: RenderResult | null = null;
+      if (pr) {
+        // The quick pictures first; the full frame only once no newer change came meanwhile.
+        const q = await kit.call(ctx.engine.render(`${id}:fast`, cfg.entry, pr.fast(params), w, h));
+        if (!q || mine !== seq) return;
+        if (q.images.length < canvases.length) {
+          pr.pictures.forEach((c, k) => (images[c] = q.images[k] ?? images[c]));
+          // The pictures still to come show the previous view, dimmed.
+          canvases.forEach((c, k) => c.classList.toggle('mp-stale', !pr.pictures.includes(k)));
+          repaint();
+          const ms = performance.now() - t0;
+          root.dataset.fastMs = ms.toFixed(2);
+          kit.status(`${pr.status(q.stats, params)} · quick frame ${ms.toFixed(1)} ms (core ${q.coreMs.toFixed(1)})`);
+        } else r = q;
+      }
+      const main = r ? null : kit.call(ctx.engine.render(id, cfg.entry, params, w, h, { onProgress: (d, t) => kit.progress(d, t, id) }));
       const extra = cfg.extra ? kit.call(ctx.engine.render(`${id}:extra`, cfg.extra.entry, cfg.extra.params(params), ...cfg.extra.size)) : null;
-      const r = await main;
+      r = r ?? (await main);
       if (!r) return;
       canvases.forEach((_, k) => (images[k] = r.images[cfg.pictures?.[k] ?? k] ?? images[k]));
       const e = extra ? await extra : null;
       if (e) images[canvases.length - 1] = e.images[0];
+      canvases.forEach((c) => c.classList.remove('mp-stale'));
       repaint();
       const ms = performance.now() - t0;
       root.dataset.stats = JSON.stringify(r.stats);
-      kit.status(`${cfg.status(r.stats, params)} · frame ${ms.toFixed(1)} ms (core ${r.coreMs.toFixed(1)})`);
+      kit.status(`${cfg.status(r.stats, params)} · ${cfg.words?.frame ?? 'frame'} ${ms.toFixed(1)} ms (${cfg.words?.core ?? 'core'} ${r.coreMs.toFixed(1)})`);
+      curves?.redraw(params, r.stats);
       await probe();
       kit.frame(ms, snapshot());
     }
@@ -167,7 +200,7 @@ export function widget(id: string, cfg: Config): MountFn {
       const c = canvases[k];
       c.classList.add('mp-probed');
       c.tabIndex = 0;
-      c.setAttribute('aria-label', `${c.getAttribute('aria-label')}; click or drag to probe a pixel, or move the probe with the arrow keys`);
+      c.setAttribute('aria-label', `${c.getAttribute('aria-label')}; ${cfg.words?.probeHint ?? 'click or drag to probe a pixel, or move the probe with the arrow keys'}`);
       kit.onDestroy(
         onDrag(c, (ev) => {
           const { x, y } = pointerLocal(c, ev);
@@ -189,43 +222,7 @@ export function widget(id: string, cfg: Config): MountFn {
     }
 
     // The error curves do not depend on the controls: measured once, after the first frame.
-    const plotCfg = cfg.plot;
-    const curves: Record<string, Curve> = {};
-    const plot = plotCfg ? new Plot(kit.q('plot'), { x: { label: plotCfg.x, log: true }, y: { label: plotCfg.y, log: true }, height: 120 }) : null;
-    if (plot) kit.onDestroy(() => plot.destroy());
-    function redrawPlot() {
-      if (!plot || !plotCfg) return;
-      const setting = plotCfg.mark?.(params);
-      const series = plotCfg.experiments
-        .filter((e) => curves[e.name])
-        .map((e) => {
-          const pts = curves[e.name].points.filter((p) => p.seconds > 0 && p.error > 0 && Number.isFinite(p.error));
-          const mark = e.marked ? pts.findIndex((p) => p.setting === setting) : -1;
-          return { label: e.label, colour: e.colour, x: pts.map((p) => p.seconds * 1e3), y: pts.map((p) => p.error), mark: mark < 0 ? undefined : mark };
-        });
-      if (series.length) plot.set(series);
-      root.dataset.curves = JSON.stringify(Object.fromEntries(Object.entries(curves).map(([k, c]) => [k, c.points.length])));
-      const first = Object.values(curves)[0];
-      const caption = kit.q('plot-caption');
-      if (first) caption.textContent = `${first.metric.toUpperCase()} against ms over each ladder${setting === undefined ? '' : `; ringed: now ${setting}`}`;
-      caption.title = Object.values(curves).map((c) => `${c.knob}: ${c.reference}`).join('\n');
-    }
-    async function measure() {
-      if (!plotCfg) return;
-      for (const e of plotCfg.experiments) {
-        const total = catalog.experiment(e.name).settings.length;
-        const c = await kit.call(
-          ctx.engine.experiment(`${id}:curve`, e.name, plotCfg.params, (partial) => {
-            curves[e.name] = partial;
-            kit.progress(partial.points.length, total, `${id}:curve`);
-            redrawPlot();
-          }),
-        );
-        if (!c) return;
-        curves[e.name] = c;
-        redrawPlot();
-      }
-    }
+    const curves = cfg.plot ? curvesPanel(kit, ctx, root, id, cfg.plot) : null;
 
     void (async () => {
       const restored = await kit.restore<Params>(cfg.entry, ['probe']);
@@ -240,7 +237,7 @@ export function widget(id: string, cfg: Config): MountFn {
       kit.showProblems(restored.problems);
       buildControls();
       changed(false);
-      kit.later(() => void measure(), 300);
+      kit.later(() => void curves?.measure(), 300);
     })();
 
     return { state: snapshot, destroy: () => kit.destroy() };

@@ -36,7 +36,9 @@ pub(super) fn scenes() -> Vec<SceneEntry> {
 }
 
 pub(super) fn traces() -> Vec<TraceEntry> {
-    super::mapping_probes::traces()
+    let mut all = super::mapping_probes::traces();
+    all.extend(super::mapping_horizon::traces());
+    all
 }
 
 // ---------------------------------------------------------------------------------------------

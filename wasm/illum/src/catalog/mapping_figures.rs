@@ -287,6 +287,10 @@ pub struct TextureFilter {
     pub methods: Vec<Method>,
     /// A difference of `1/gain` shows at full colour.
     pub gain: f64,
+    /// Whether to draw the exact reference and the differences from it. Off, a frame while a
+    /// control is dragged: the filtered pictures alone, unless the reference of this view is
+    /// already kept (then everything, as with it on).
+    pub exact: bool,
 }
 
 impl Default for TextureFilter {
@@ -298,6 +302,7 @@ impl Default for TextureFilter {
             repeat: 4.0,
             methods: crate::texture::filter::MEASURED.to_vec(),
             gain: 2.0,
+            exact: true,
         }
     }
 }
@@ -317,6 +322,7 @@ impl Params for TextureFilter {
                 ),
             ),
             field("gain", number(0.0, 1000.0)),
+            field("exact", Kind::Boolean),
         ])
     }
     fn check(&self) -> Result<(), Error> {
@@ -340,8 +346,8 @@ impl Params for TextureFilter {
 #[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
 pub struct FilterMethodStats {
     pub method: Method,
-    /// Against the exact area average, over the covered pixels.
-    pub rmse: f64,
+    /// Against the exact area average, over the covered pixels (none without the reference).
+    pub rmse: Option<f64>,
     pub ms: f64,
     pub work: DetailWork,
     /// Mip levels (of those built) this frame never read.
@@ -351,9 +357,16 @@ pub struct FilterMethodStats {
 /// What `texture-filter` did.
 #[derive(Debug, Clone, PartialEq, Serialize, ts_rs::TS)]
 pub struct FilterCompareStats {
-    pub reference_ms: f64,
+    /// Whether the exact reference (first picture) and the differences are in the images:
+    /// then they are `[exact, m₀, m₀ − exact, m₁, …]`, else the filtered `[m₀, m₁, …]` alone.
+    pub exact: bool,
+    /// The time the reference took when it was made (it is kept per view).
+    pub reference_ms: Option<f64>,
     pub covered_pixels: u64,
     pub methods: Vec<FilterMethodStats>,
+    /// The minification at the picture's centre: `ρ = max(|dx|, |dy|)` of its footprint in
+    /// texels per pixel (the knob of the filters' error curves).
+    pub centre_minification: Option<f64>,
 }
 
 /// The plane of `texture-filter`: a 16 × 16 square at z = 0 (one quad: the footprints come
@@ -493,6 +506,7 @@ fn texture_filter(
     let view = TextureFilter {
         methods: Vec::new(),
         gain: 0.0,
+        exact: true,
         ..p.clone()
     };
     let key = format!(
@@ -501,15 +515,19 @@ fn texture_filter(
         screen.height,
         key_of("p", &view)
     );
-    let reference: Rc<(Frame, f64)> = match session.peek(&key) {
-        Some(r) => r,
-        None => {
+    let reference: Option<Rc<(Frame, f64)>> = match session.peek(&key) {
+        Some(r) => Some(r),
+        None if p.exact => {
             let (f, ms, _) = filter_frame(session, &p, Method::Reference, screen)?;
-            session.cached(&key, || Ok((f, ms)))?
+            Some(session.cached(&key, || Ok((f, ms)))?)
         }
+        None => None,
     };
-    let mut images = vec![reference.0.to_image()];
+    let mut images: Vec<RgbaImage> = reference.iter().map(|r| r.0.to_image()).collect();
     let mut methods = Vec::new();
+    let mut covered = reference
+        .as_ref()
+        .map(|r| r.0.covered.iter().filter(|&&c| c).count() as u64);
     for &method in &p.methods {
         let (f, ms, work) = filter_frame(session, &p, method, screen)?;
         // The pyramid of a size × size texture has ⌊log₂ size⌋ + 1 levels.
@@ -520,24 +538,39 @@ fn texture_filter(
                 .filter(|&&n| n == 0)
                 .count() as u32
         });
-        let c = compare_frames(f, reference.0.clone());
-        images.push(c.frame.to_image());
-        images.push(c.difference_image(p.gain as f32));
+        let rmse = match &reference {
+            Some(r) => {
+                let c = compare_frames(f, r.0.clone());
+                images.push(c.frame.to_image());
+                images.push(c.difference_image(p.gain as f32));
+                Some(c.rmse)
+            }
+            None => {
+                covered.get_or_insert(f.covered.iter().filter(|&&c| c).count() as u64);
+                images.push(f.to_image());
+                None
+            }
+        };
         methods.push(FilterMethodStats {
             method,
-            rmse: c.rmse,
+            rmse,
             ms,
             work,
             levels_never_sampled: levels,
         });
     }
-    let covered = reference.0.covered.iter().filter(|&&c| c).count() as u64;
+    let centre = (screen.width / 2, screen.height / 2);
+    let centre_minification =
+        super::mapping_probes::footprint_at(session, &p, (screen.width, screen.height), centre)?
+            .map(|(_, fp, _)| fp.size());
     Ok(Rendered {
         images,
         stats: to_value(&FilterCompareStats {
-            reference_ms: reference.1,
-            covered_pixels: covered,
+            exact: reference.is_some(),
+            reference_ms: reference.as_ref().map(|r| r.1),
+            covered_pixels: covered.unwrap_or(0),
             methods,
+            centre_minification,
         })?,
     })
 }
@@ -869,6 +902,7 @@ fn displacement(
             map: crate::texture::BumpMap::new(t, 1.0, crate::texture::Wrap::Repeat)?,
             st_of_uv: Default::default(),
             repairs: Default::default(),
+            horizon: None,
         })
     })?;
     let draw_one = |mesh: &Mesh, detail: Detail| -> Result<(Renderer, SideStats), Error> {
@@ -996,4 +1030,65 @@ fn procedural_slice(
         images: vec![slice, noise],
         stats: to_value(&serde_json::json!({"width": w, "height": h}))?,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn session() -> Session {
+        Session::new(Box::new(crate::measure::InstantClock::new()))
+    }
+
+    /// The quick frame draws the four filters alone; once the view's exact average is kept, a
+    /// quick request gets everything, with the same numbers as the full frame.
+    #[test]
+    fn the_quick_frame_leaves_the_reference_out_until_it_is_kept() {
+        let mut s = session();
+        let screen = Screen::new(48, 48);
+        let quick = TextureFilter {
+            exact: false,
+            ..TextureFilter::default()
+        };
+        let q = texture_filter(&mut s, quick.clone(), &screen).unwrap();
+        assert_eq!(q.images.len(), 4);
+        assert_eq!(q.stats["exact"], false);
+        assert!(q.stats["methods"][0]["rmse"].is_null());
+        assert!(q.stats["covered_pixels"].as_u64().unwrap() > 100);
+        let full = texture_filter(&mut s, TextureFilter::default(), &screen).unwrap();
+        assert_eq!(full.images.len(), 9);
+        assert!(full.stats["methods"][0]["rmse"].as_f64().unwrap() > 0.0);
+        // The nearest picture of the quick frame is the full frame's.
+        assert_eq!(q.images[0].pixels, full.images[1].pixels);
+        let again = texture_filter(&mut s, quick, &screen).unwrap();
+        assert_eq!(again.images.len(), 9);
+        assert_eq!(
+            again.stats["methods"][2]["rmse"],
+            full.stats["methods"][2]["rmse"]
+        );
+    }
+
+    /// The ringed minification is the footprint's ρ at the picture's centre: for the plane
+    /// seen straight down it is the texels per pixel of the view, which a steeper tilt raises.
+    #[test]
+    fn the_centre_minification_grows_with_the_tilt() {
+        let mut s = session();
+        let screen = Screen::new(48, 48);
+        let at = |s: &mut Session, tilt: f64| {
+            let p = TextureFilter {
+                tilt_deg: tilt,
+                exact: false,
+                ..TextureFilter::default()
+            };
+            let r = texture_filter(s, p, &screen).unwrap();
+            r.stats["centre_minification"].as_f64().unwrap()
+        };
+        // Straight down from 2 above the plane through a 50° field of view: the 48 pixels
+        // span 2·2·tan 25° of the plane, which carries 512·4/16 texels per unit.
+        let down = at(&mut s, 0.0);
+        let texels_per_unit = 512.0 * 4.0 / 16.0;
+        let want = 2.0 * 2.0 * 25f64.to_radians().tan() / 48.0 * texels_per_unit;
+        assert!((down - want).abs() < 0.02 * want, "{down} vs {want}");
+        assert!(at(&mut s, 60.0) > 2.0 * down);
+    }
 }

@@ -8,9 +8,10 @@ use super::mapping_figures::{MapLayout, TextureFilter};
 use super::{Session, TraceEntry};
 use crate::error::Error;
 use crate::image::Rows;
+use crate::raster::surface_detail::TextureLayer;
 use crate::raster::texturing::{Probe, Probed};
 use crate::raster::Renderer;
-use crate::scene::detail::ImageSource;
+use crate::scene::detail::{key_of, ImageSource};
 use crate::spec::{choice, field, integer, number, object, Kind, Params};
 use crate::texture::bump::{perturbed_normal_unnormalized, BumpStep, Differences};
 use crate::texture::environment::reflect_f32;
@@ -19,6 +20,7 @@ use crate::texture::scanning::{trace_pixel, trace_texel, MappingStep};
 use crate::texture::{Footprint, Method, Prepared, QuarterCylinder, Wrap};
 use glam::{DVec2, DVec3, Vec3};
 use serde::{Deserialize, Serialize};
+use std::rc::Rc;
 
 pub(super) fn traces() -> Vec<TraceEntry> {
     vec![
@@ -67,7 +69,7 @@ fn pixel_fields() -> Vec<crate::spec::Field> {
 }
 
 /// The frontmost fragment of `scene` at pixel `(x, y)` (drawn in a band of that one row).
-fn probe(
+pub(super) fn probe(
     session: &mut Session,
     scene: &MappingScene,
     width: u32,
@@ -636,6 +638,38 @@ pub struct FootprintAnswer {
     pub traces: Vec<FilterTrace>,
 }
 
+/// The texture point `(s, t)` and footprint (in texels) of pixel `at` of the filter plane, with
+/// the plane's texture (kept in the session, as the picture's own); `None` off the plane.
+pub(super) fn footprint_at(
+    session: &mut Session,
+    filter: &TextureFilter,
+    size: (u32, u32),
+    at: (u32, u32),
+) -> Result<Option<(DVec2, Footprint, Rc<TextureLayer>)>, Error> {
+    // The footprint does not depend on the filter: the cheapest draws the probed row.
+    let (hit, spec) =
+        super::mapping_figures::filter_probe(session, filter, Method::Nearest, size, at)?;
+    let Some(h) = hit else {
+        return Ok(None);
+    };
+    let layer = session.cached(&key_of("texture", &spec), || spec.build("filter"))?;
+    let f = h.fragment;
+    let m = &layer.st_of_uv;
+    let st = {
+        let (s, t) = m.apply(f.uv.x as f64, f.uv.y as f64);
+        DVec2::new(s, t)
+    };
+    let d = |v: glam::Vec2| {
+        DVec2::new(
+            m.a_u * v.x as f64 + m.b_u * v.y as f64,
+            m.a_v * v.x as f64 + m.b_v * v.y as f64,
+        )
+    };
+    let tex = layer.prepared.texture();
+    let fp = Footprint::from_st(st, d(f.duv_dx), d(f.duv_dy), tex.width(), tex.height());
+    Ok(Some((st, fp, layer)))
+}
+
 fn footprint_probe(session: &mut Session, p: FootprintProbe) -> Result<FootprintAnswer, Error> {
     let miss = FootprintAnswer {
         hit: false,
@@ -651,31 +685,10 @@ fn footprint_probe(session: &mut Session, p: FootprintProbe) -> Result<Footprint
         return Ok(miss);
     }
     let at = (p.x.floor() as u32, p.y.floor() as u32);
-    let (hit, spec) = super::mapping_figures::filter_probe(
-        session,
-        &p.filter,
-        Method::Reference,
-        (p.width, p.height),
-        at,
-    )?;
-    let Some(h) = hit else {
+    let Some((st, fp, layer)) = footprint_at(session, &p.filter, (p.width, p.height), at)? else {
         return Ok(miss);
     };
-    let layer = spec.build("filter")?;
-    let f = h.fragment;
-    let m = &layer.st_of_uv;
-    let st = {
-        let (s, t) = m.apply(f.uv.x as f64, f.uv.y as f64);
-        DVec2::new(s, t)
-    };
-    let d = |v: glam::Vec2| {
-        DVec2::new(
-            m.a_u * v.x as f64 + m.b_u * v.y as f64,
-            m.a_v * v.x as f64 + m.b_v * v.y as f64,
-        )
-    };
     let tex = layer.prepared.texture();
-    let fp = Footprint::from_st(st, d(f.duv_dx), d(f.duv_dy), tex.width(), tex.height());
     let grey = tex.luminance();
     let traces = p
         .filter

@@ -14,6 +14,7 @@ mod intersect;
 mod mapping;
 mod mapping_chain;
 mod mapping_figures;
+mod mapping_horizon;
 mod mapping_presets;
 mod mapping_probes;
 mod radiosity;
@@ -43,6 +44,7 @@ pub use mapping_figures::{
     FilterCompareStats, FilterMethodStats, ProceduralSlice, SideStats, SurfaceDetail, SurfaceStats,
     TextureFilter,
 };
+pub use mapping_horizon::HorizonAnswer;
 pub use mapping_probes::{
     BumpAnswer, BumpProbe, ChainAnswer, ChainProbe, CylinderAnswer, CylinderProbe, EnvmapAnswer,
     EnvmapProbe, FootprintAnswer, FootprintProbe, ImageCheck, ImageInfo, Space,

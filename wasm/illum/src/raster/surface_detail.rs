@@ -7,11 +7,12 @@
 //! colour), evaluated with the bump-mapped normal, plus `k_r` times the environment seen along
 //! `R = 2(N'·V)N' − V`.
 
-use crate::scene::detail::BumpRepairs;
+use crate::scene::detail::{BumpRepairs, ShadowMethod};
 use crate::shading::{Coefficients, Lighting};
 use crate::texture::bump::{back_side_factor, bump_normal, face_viewer, height_field_shadow};
 use crate::texture::environment::{reflect_f32, CubeMap, DirectionMap};
 use crate::texture::filter::{FilterStats, MAX_LEVELS};
+use crate::texture::horizon::{HorizonMap, MARCH_STEPS, SOFTNESS};
 use crate::texture::multitexture::{with_annotation, with_dirt, with_light_map};
 use crate::texture::{BumpMap, Footprint, Prepared, SolidTexture, TextureSurface};
 use glam::{DVec2, Vec2, Vec3};
@@ -39,6 +40,8 @@ pub struct BumpLayer {
     pub map: BumpMap,
     pub st_of_uv: TextureSurface,
     pub repairs: BumpRepairs,
+    /// The horizon map of `map` when the bump shadows read one.
+    pub horizon: Option<HorizonMap>,
 }
 
 /// An environment map in one of its parametrizations.
@@ -138,6 +141,8 @@ pub struct DetailWork {
     pub tangents_missing: u64,
     pub parallax_lookups: u64,
     pub shadow_marches: u64,
+    /// Bump shadows read from the horizon map (8 texel reads each) instead of marched.
+    pub horizon_lookups: u64,
     pub environment_lookups: u64,
     /// Background pixels that show the environment along their view ray.
     pub background_lookups: u64,
@@ -175,6 +180,7 @@ impl std::ops::AddAssign<&DetailWork> for DetailWork {
         self.tangents_missing += o.tangents_missing;
         self.parallax_lookups += o.parallax_lookups;
         self.shadow_marches += o.shadow_marches;
+        self.horizon_lookups += o.horizon_lookups;
         self.environment_lookups += o.environment_lookups;
         self.background_lookups += o.background_lookups;
     }
@@ -214,6 +220,9 @@ pub struct FragmentNormals {
     pub n_prime: [f32; 3],
     /// The texture-space point the bump map was read at (after parallax).
     pub st: [f64; 2],
+    /// The light's direction in the height field's coordinates `(Δs, Δt, Δheight)` where the
+    /// bump-shadow repair is on.
+    pub light_st: Option<[f32; 3]>,
 }
 
 /// `(s, t) = M_T⁻¹(u, v)`.
@@ -302,17 +311,25 @@ impl Detail<'_> {
             np = face_viewer(np, v, 0.05);
         }
         let mut shadowing = 1.0;
+        let mut light_st = None;
         if let Some(l) = l {
             if r.bump_shadows {
-                work.shadow_marches += 1;
+                // The light in the height field's coordinates: the change of (s, t) and of
+                // height along L.
                 let w = surface_coords(l, p_u, p_v, n);
                 let d = dst_of(m, Vec2::new(if flip { -w.x } else { w.x }, w.y));
-                shadowing *= height_field_shadow(
-                    &b.map,
-                    st.as_vec2(),
-                    Vec3::new(d.x as f32, d.y as f32, w.z),
-                    48,
-                );
+                let light = Vec3::new(d.x as f32, d.y as f32, w.z);
+                light_st = Some(light.to_array());
+                shadowing *= match (&b.horizon, r.shadow_method) {
+                    (Some(h), ShadowMethod::HorizonMap) => {
+                        work.horizon_lookups += 1;
+                        h.shadow(st.as_vec2(), light, SOFTNESS)
+                    }
+                    _ => {
+                        work.shadow_marches += 1;
+                        height_field_shadow(&b.map, st.as_vec2(), light, MARCH_STEPS)
+                    }
+                };
             }
             if r.back_side {
                 shadowing *= back_side_factor(n, l, 0.15);
@@ -326,6 +343,7 @@ impl Detail<'_> {
             b_v,
             n_prime: np.to_array(),
             st: st.to_array(),
+            light_st,
         };
         (np, uv, shadowing, Some(normals))
     }

@@ -26,6 +26,7 @@ use crate::spec::{
     Kind, Variant,
 };
 use crate::texture::environment::{CubeMap, DirectionMap, Environment, Parametrization, Room, Sky};
+use crate::texture::horizon::{HorizonMap, HORIZON_STEPS, MAX_DIRECTIONS, MIN_DIRECTIONS};
 use crate::texture::procedural;
 use crate::texture::{
     decode, decode_base64, BumpMap, Method, Prepared, SolidTexture, Texture, TextureSurface, Wrap,
@@ -542,6 +543,11 @@ impl BumpSpec {
                     field("face_viewer", Kind::Boolean),
                     field("bump_shadows", Kind::Boolean),
                     field("back_side", Kind::Boolean),
+                    field("shadow_method", choice(&["march", "horizon_map"])),
+                    field(
+                        "horizon_directions",
+                        integer(MIN_DIRECTIONS as u64, MAX_DIRECTIONS as u64),
+                    ),
                 ]),
             ),
         ])
@@ -551,10 +557,23 @@ impl BumpSpec {
         let grey = self.image.grey(&format!("{path}.image"))?;
         let map = BumpMap::new(grey, self.scale as f32, self.wrap)
             .map_err(|e| Error::param(format!("{path}.scale"), e.to_string()))?;
+        let r = self.repairs;
+        // The horizon map is built once with the layer (the session keeps it while the light
+        // moves) and only when its shadows are asked for.
+        let horizon = if r.bump_shadows && r.shadow_method == ShadowMethod::HorizonMap {
+            Some(
+                HorizonMap::build(&map, r.horizon_directions, HORIZON_STEPS).map_err(|e| {
+                    Error::param(format!("{path}.repairs.horizon_directions"), e.to_string())
+                })?,
+            )
+        } else {
+            None
+        };
         Ok(BumpLayer {
             map,
             st_of_uv: inverse(&self.m_t, path)?,
             repairs: self.repairs,
+            horizon,
         })
     }
 }
@@ -564,14 +583,42 @@ impl BumpSpec {
 /// (near the silhouette a perturbed normal turned away from the viewer is bent back),
 /// `bump_shadows` (the height field marched towards the light: bumps shadow each other),
 /// `back_side` (no bump-lit light where the geometric surface faces away from it). The wrong
-/// silhouette has no repair here: it needs displacement mapping.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, ts_rs::TS)]
+/// silhouette has no repair here: it needs displacement mapping. The bump shadows come from
+/// `shadow_method`: the per-pixel `march`, or a `horizon_map` of `horizon_directions` azimuths
+/// (Max 1988) built once per height field.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, ts_rs::TS)]
 #[serde(default, deny_unknown_fields)]
 pub struct BumpRepairs {
     pub parallax: bool,
     pub face_viewer: bool,
     pub bump_shadows: bool,
     pub back_side: bool,
+    pub shadow_method: ShadowMethod,
+    pub horizon_directions: u32,
+}
+
+impl Default for BumpRepairs {
+    fn default() -> Self {
+        BumpRepairs {
+            parallax: false,
+            face_viewer: false,
+            bump_shadows: false,
+            back_side: false,
+            shadow_method: ShadowMethod::March,
+            horizon_directions: 8,
+        }
+    }
+}
+
+/// How the bump-shadow repair finds whether the height field hides the light.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize, ts_rs::TS)]
+#[serde(rename_all = "snake_case")]
+pub enum ShadowMethod {
+    /// March the ray towards the light over the height field at every pixel.
+    #[default]
+    March,
+    /// Look the horizon angle up in a precomputed horizon map.
+    HorizonMap,
 }
 
 /// Where an environment map's radiance comes from.

@@ -61,6 +61,15 @@ impl BumpMap {
         &self.texture
     }
 
+    pub fn wrap(&self) -> Wrap {
+        self.wrap
+    }
+
+    /// Heights per texel value.
+    pub fn scale(&self) -> f32 {
+        self.scale
+    }
+
     /// The height `b(u, v)`, bilinear between texel centres.
     pub fn height(&self, uv: Vec2) -> f32 {
         let (w, h) = (self.texture.width() as f64, self.texture.height() as f64);

@@ -18,7 +18,8 @@
 //! - environment: [`environment`] (sphere, cube and latitude-longitude maps, sky and room),
 //!   [`prefilter`] (blurred levels against the lobe integral);
 //! - relief: [`bump`] (the slides' N' and the repairs of its problems), [`bump_fd`] (its finite
-//!   differences against exact derivatives), [`displacement`];
+//!   differences against exact derivatives), [`horizon`] (bump shadows from a horizon map),
+//!   [`displacement`];
 //! - combinations: [`multitexture`];
 //! - plumbing: [`trace`] (step recorders), [`work`] (skipped work, counted).
 //!
@@ -39,6 +40,7 @@ pub mod displacement;
 pub mod environment;
 pub mod filter;
 pub mod footprint;
+pub mod horizon;
 pub mod mapping;
 pub mod mipmap;
 pub mod multitexture;
@@ -84,7 +86,46 @@ pub fn experiments() -> Vec<Experiment> {
     for scheme in [bump::Scheme::Forward, bump::Scheme::Central] {
         all.push(bump_fd::experiment(Default::default(), scheme));
     }
+    for name in horizon::EXPERIMENT_NAMES {
+        if let Ok(e) = horizon_experiment(name, "{}") {
+            all.push(e);
+        }
+    }
     all
+}
+
+/// The parameters of the horizon-map experiments: the bump map (as a scene gives it) and the
+/// light in its height-field coordinates (the widget reads it off `bump-horizon-compare`).
+#[derive(Debug, Clone, serde::Deserialize)]
+#[serde(default, deny_unknown_fields)]
+struct HorizonParams {
+    bump: crate::scene::detail::BumpSpec,
+    light: [f32; 3],
+}
+
+impl Default for HorizonParams {
+    fn default() -> Self {
+        HorizonParams {
+            bump: crate::scene::detail::BumpSpec::default(),
+            light: [0.0, -1.0, 0.25],
+        }
+    }
+}
+
+fn horizon_experiment(name: &str, params_json: &str) -> Result<Experiment, Error> {
+    let p: HorizonParams = serde_json::from_str(params_json)
+        .map_err(|e| Error::Invalid(format!("{name} parameters: {e}")))?;
+    let light = glam::Vec3::from(p.light);
+    if !light.is_finite() {
+        return Err(Error::Invalid(format!(
+            "{name} parameters: light must be finite"
+        )));
+    }
+    // Only the height field is wanted here, not the repairs' own maps.
+    let mut bump = p.bump;
+    bump.repairs = Default::default();
+    let layer = bump.build("bump")?;
+    horizon::experiment(name, layer.map, light)
 }
 
 /// The names of [`experiments`].
@@ -99,6 +140,7 @@ pub fn experiment_names() -> Vec<&'static str> {
         "displacement-tessellation",
     ]);
     names.extend(bump_fd::EXPERIMENT_NAMES);
+    names.extend(horizon::EXPERIMENT_NAMES);
     names
 }
 
@@ -110,6 +152,9 @@ pub fn experiment_by_name(name: &str, params_json: &str) -> Result<Experiment, E
     }
     if let Some(scheme) = bump_fd::parse_experiment_name(name) {
         return bump_fd::experiment_from_json(scheme, params_json);
+    }
+    if horizon::EXPERIMENT_NAMES.contains(&name) {
+        return horizon_experiment(name, params_json);
     }
     let no_params = || -> Result<(), Error> {
         match serde_json::from_str::<serde_json::Value>(params_json) {

@@ -1895,7 +1895,9 @@ export type SolidSpec = { pattern: Solid, seed: number, scale: number, tint: Rgb
 
 export type BumpSpec = { image: ImageSource, scale: number, wrap: Wrap, m_t: TextureSurface, repairs: BumpRepairs, };
 
-export type BumpRepairs = { parallax: boolean, face_viewer: boolean, bump_shadows: boolean, back_side: boolean, };
+export type BumpRepairs = { parallax: boolean, face_viewer: boolean, bump_shadows: boolean, back_side: boolean, shadow_method: ShadowMethod, horizon_directions: number, };
+
+export type ShadowMethod = "march" | "horizon_map";
 
 export type EnvironmentSource = { "type": "sky" } & Sky | { "type": "room" } & Room | { "type": "upload", data: string, };
 
@@ -2033,7 +2035,11 @@ tangents_analytic: number, tangents_from_uv: number,
  * Fragments whose bump normal was computed without a tangent frame (none could be had):
  * the interpolated normal is used.
  */
-tangents_missing: number, parallax_lookups: number, shadow_marches: number, environment_lookups: number, 
+tangents_missing: number, parallax_lookups: number, shadow_marches: number, 
+/**
+ * Bump shadows read from the horizon map (8 texel reads each) instead of marched.
+ */
+horizon_lookups: number, environment_lookups: number, 
 /**
  * Background pixels that show the environment along their view ray.
  */
@@ -2096,7 +2102,11 @@ tangents_analytic: number, tangents_from_uv: number,
  * Fragments whose bump normal was computed without a tangent frame (none could be had):
  * the interpolated normal is used.
  */
-tangents_missing: number, parallax_lookups: number, shadow_marches: number, environment_lookups: number, 
+tangents_missing: number, parallax_lookups: number, shadow_marches: number, 
+/**
+ * Bump shadows read from the horizon map (8 texel reads each) instead of marched.
+ */
+horizon_lookups: number, environment_lookups: number, 
 /**
  * Background pixels that show the environment along their view ray.
  */
@@ -2183,15 +2193,35 @@ export type TextureFilter = { tilt_deg: number, size: number, check: number, rep
 /**
  * A difference of `1/gain` shows at full colour.
  */
-gain: number, };
+gain: number, 
+/**
+ * Whether to draw the exact reference and the differences from it. Off, a frame while a
+ * control is dragged: the filtered pictures alone, unless the reference of this view is
+ * already kept (then everything, as with it on).
+ */
+exact: boolean, };
 
-export type FilterCompareStats = { reference_ms: number, covered_pixels: number, methods: Array<FilterMethodStats>, };
+export type FilterCompareStats = { 
+/**
+ * Whether the exact reference (first picture) and the differences are in the images:
+ * then they are `[exact, m₀, m₀ − exact, m₁, …]`, else the filtered `[m₀, m₁, …]` alone.
+ */
+exact: boolean, 
+/**
+ * The time the reference took when it was made (it is kept per view).
+ */
+reference_ms: number | null, covered_pixels: number, methods: Array<FilterMethodStats>, 
+/**
+ * The minification at the picture's centre: `ρ = max(|dx|, |dy|)` of its footprint in
+ * texels per pixel (the knob of the filters' error curves).
+ */
+centre_minification: number | null, };
 
 export type FilterMethodStats = { method: FilterMethod, 
 /**
- * Against the exact area average, over the covered pixels.
+ * Against the exact area average, over the covered pixels (none without the reference).
  */
-rmse: number, ms: number, work: DetailWork, 
+rmse: number | null, ms: number, work: DetailWork, 
 /**
  * Mip levels (of those built) this frame never read.
  */
@@ -2360,3 +2390,38 @@ b: [number, number], b_u: [number, number], b_v: [number, number], };
 export type ImageCheck = { image: ImageSource, };
 
 export type ImageInfo = { width: number, height: number, };
+
+export type HorizonAnswer = { 
+/**
+ * Whether the pixel shows the bump-mapped surface (else nothing was compared).
+ */
+hit: boolean, directions: number, 
+/**
+ * The light in height-field coordinates `(Δs, Δt, Δheight)`, and its elevation and
+ * azimuth there (where the horizon angles are measured: height against texture
+ * coordinates, not the scene's angles).
+ */
+light_st: [number, number, number] | null, elevation_deg: number | null, azimuth_deg: number | null, comparison: ShadowComparison | null, 
+/**
+ * Building the horizon map (once per height field and k), shading every comparison point
+ * from it, and marching every point.
+ */
+build_ms: number, horizon_ms: number, march_ms: number, 
+/**
+ * Why nothing was compared, when nothing was.
+ */
+message: string | null, };
+
+export type ShadowComparison = { points: number, 
+/**
+ * Points where one says lit (factor ≥ ½) and the other shadowed.
+ */
+disagree: number, 
+/**
+ * RMSE of the horizon map's factor against the march's 0/1.
+ */
+rmse: number, 
+/**
+ * Points the march finds lit.
+ */
+lit: number, };
