@@ -248,6 +248,23 @@ test('bump shadows: the horizon map beside the march, its disagreement counted a
   expect(problems.list).toEqual([]);
 });
 
+test('grazing angles: steep parallax marches the view ray, so the picture changes again and each pixel costs a march', async ({ page, problems }) => {
+  await page.goto('./#/122');
+  const root = await ready(page, 'bump-grazing');
+  const img = '[data-widget="bump-grazing"] canvas[data-role=image]';
+  await root.locator('input[data-param=repaired]').check();
+  await expect(root).toHaveAttribute('data-shown', 'grazing:true');
+  const status = root.locator('[data-role=status]');
+  await expect(status).toContainText('parallax lookups');
+  const plain = await canvasHash(page, img);
+  await root.locator('input[data-param=relief]').check();
+  await expect(status).toContainText('relief marches');
+  await expect(status).not.toContainText('parallax lookups');
+  await expect.poll(() => canvasHash(page, img)).not.toBe(plain);
+  expect((await state(root)).relief).toBe(true);
+  expect(problems.list).toEqual([]);
+});
+
 test('multitexturing: each mapping can be switched off; dirt only darkens, a deep link restores it', async ({ page, problems }) => {
   await page.goto('./#/131');
   let root = await ready(page, 'multitexturing');

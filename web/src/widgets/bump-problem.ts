@@ -36,6 +36,8 @@ interface State {
   /** How the bump shadows are found, and the horizon map's azimuths (missing shadows only). */
   shadow_method: ShadowMethod;
   horizon_directions: number;
+  /** Grazing angles: steep parallax (the view ray marched through the height field). */
+  relief: boolean;
 }
 
 /** The scene of `s`: the problem's preset with its repair switched on or off. */
@@ -50,7 +52,7 @@ function sceneOf(base: MappingScene, s: State): MappingScene {
       bump.repairs.horizon_directions = s.horizon_directions;
     }
     if (!s.repaired) return;
-    if (s.problem === 'grazing') bump.repairs.parallax = true;
+    if (s.problem === 'grazing') Object.assign(bump.repairs, { parallax: true, relief: s.relief });
     if (s.problem === 'shadows') bump.repairs.bump_shadows = true;
     if (s.problem === 'back-side') bump.repairs.back_side = true;
     if (s.problem === 'silhouette') {
@@ -86,11 +88,12 @@ export function bumpProblem(fixed: Problem | null): MountFn {
     const first: Problem = fixed ?? 'grazing';
     let base: MappingScene = catalog.defaults(catalog.scene(PROBLEMS[first].scene));
     const lightOf = (p: Problem) => PROBLEMS[p].light ?? base.light;
-    let state: State = { problem: first, repaired: false, light: lightOf(first), view_elevation_deg: base.orbit.elevation_deg, shadow_method: 'horizon_map', horizon_directions: 8 };
+    let state: State = { problem: first, repaired: false, light: lightOf(first), view_elevation_deg: base.orbit.elevation_deg, shadow_method: 'horizon_map', horizon_directions: 8, relief: false };
     const horizonPanel = shadowsPanel(kit, ctx, root, id);
     let shadowEls: HTMLElement[] = [];
     let repairToggle: ReturnType<typeof toggle> | null = null;
     let elevation: ReturnType<typeof slider> | null = null;
+    let relief: ReturnType<typeof toggle> | null = null;
     const elevationRange = { min: 2, max: 80 };
 
     function describe() {
@@ -98,6 +101,7 @@ export function bumpProblem(fixed: Problem | null): MountFn {
       about.textContent = state.repaired ? `Repaired — ${p.repair}.` : `The artefact: ${p.title}. Tick the repair to compare.`;
       repairToggle?.el.querySelector('.control-name')?.replaceChildren(`repair: ${p.repair}`);
       if (elevation) elevation.el.style.display = state.problem === 'grazing' ? '' : 'none';
+      if (relief) relief.el.style.display = state.problem === 'grazing' ? '' : 'none';
       for (const el of shadowEls) el.style.display = state.problem === 'shadows' ? '' : 'none';
       horizonPanel.show(state.problem === 'shadows');
     }
@@ -137,7 +141,11 @@ export function bumpProblem(fixed: Problem | null): MountFn {
         void frame();
       });
       shadowEls = shadowControls(state, () => void frame());
-      controls.append(repairToggle.el, elevation.el, ...shadowEls);
+      relief = toggle('relief', 'steep parallax: march the view ray through the bumps', state.relief, (v) => {
+        state.relief = v;
+        void frame();
+      });
+      controls.append(repairToggle.el, relief.el, elevation.el, ...shadowEls);
     }
 
     kit.onDestroy(
@@ -158,11 +166,12 @@ export function bumpProblem(fixed: Problem | null): MountFn {
         else if (raw.problem !== state.problem) problems.push(`problem (kept ${state.problem})`);
       }
       base = catalog.defaults(catalog.scene(PROBLEMS[state.problem].scene));
-      const restored = await kit.restore<MappingScene>(PROBLEMS[state.problem].scene, ['problem', 'repaired', 'view_elevation_deg', 'shadow_method', 'horizon_directions']);
+      const restored = await kit.restore<MappingScene>(PROBLEMS[state.problem].scene, ['problem', 'repaired', 'view_elevation_deg', 'shadow_method', 'horizon_directions', 'relief']);
       if (kit.destroyed) return;
       state.light = raw.light === undefined ? lightOf(state.problem) : restored.params.light;
       state.view_elevation_deg = base.orbit.elevation_deg;
       if (typeof restored.own.repaired === 'boolean') state.repaired = restored.own.repaired;
+      if (typeof restored.own.relief === 'boolean') state.relief = restored.own.relief;
       const e = restored.own.view_elevation_deg;
       if (typeof e === 'number' && e >= elevationRange.min && e <= elevationRange.max) state.view_elevation_deg = e;
       else if (e !== undefined) problems.push(`view_elevation_deg (must be in [${elevationRange.min}, ${elevationRange.max}])`);

@@ -89,6 +89,7 @@ export function workLine(r: RenderResult, ms: number): string {
   const counts: [string, number][] = [
     ['bump lookups', w.bump_lookups],
     ['parallax lookups', w.parallax_lookups],
+    ['relief marches', w.relief_marches],
     ['bump-shadow marches', w.shadow_marches],
     ['horizon-map lookups', w.horizon_lookups],
     ['texture samples', w.texture_samples],

@@ -157,6 +157,9 @@ export function widget(id: string, cfg: Config): MountFn {
           const ms = performance.now() - t0;
           root.dataset.fastMs = ms.toFixed(2);
           kit.status(`${pr.status(q.stats, params)} · quick frame ${ms.toFixed(1)} ms (core ${q.coreMs.toFixed(1)})`);
+          // Let a drag go on before the slow frame takes a worker.
+          await new Promise((done) => setTimeout(done, 120));
+          if (mine !== seq) return;
         } else r = q;
       }
       const main = r ? null : kit.call(ctx.engine.render(id, cfg.entry, params, w, h, { onProgress: (d, t) => kit.progress(d, t, id) }));

@@ -9,7 +9,9 @@
 
 use crate::scene::detail::{BumpRepairs, ShadowMethod};
 use crate::shading::{Coefficients, Lighting};
-use crate::texture::bump::{back_side_factor, bump_normal, face_viewer, height_field_shadow};
+use crate::texture::bump::{
+    back_side_factor, bump_normal, face_viewer, height_field_shadow, relief_uv,
+};
 use crate::texture::environment::{reflect_f32, CubeMap, DirectionMap};
 use crate::texture::filter::{FilterStats, MAX_LEVELS};
 use crate::texture::horizon::{HorizonMap, MARCH_STEPS, SOFTNESS};
@@ -33,6 +35,9 @@ pub struct SolidLayer {
     pub scale: f64,
     pub tint: Vec3,
 }
+
+/// Steps of the relief march down through the height field.
+pub const RELIEF_STEPS: u32 = 32;
 
 /// A bump map over texture space, with `M_T⁻¹` and the repairs switched on.
 #[derive(Debug, Clone)]
@@ -140,6 +145,8 @@ pub struct DetailWork {
     /// the interpolated normal is used.
     pub tangents_missing: u64,
     pub parallax_lookups: u64,
+    /// Fragments whose lookup came from the relief march ([`RELIEF_STEPS`] height reads each).
+    pub relief_marches: u64,
     pub shadow_marches: u64,
     /// Bump shadows read from the horizon map (8 texel reads each) instead of marched.
     pub horizon_lookups: u64,
@@ -179,6 +186,7 @@ impl std::ops::AddAssign<&DetailWork> for DetailWork {
         self.tangents_from_uv += o.tangents_from_uv;
         self.tangents_missing += o.tangents_missing;
         self.parallax_lookups += o.parallax_lookups;
+        self.relief_marches += o.relief_marches;
         self.shadow_marches += o.shadow_marches;
         self.horizon_lookups += o.horizon_lookups;
         self.environment_lookups += o.environment_lookups;
@@ -288,7 +296,15 @@ impl Detail<'_> {
         let p_u = if flip { -p_u } else { p_u };
         let mut uv = f.uv;
         let r = b.repairs;
-        if r.parallax {
+        if r.parallax && r.relief {
+            // Steep parallax (texture::bump::relief_uv) in surface parameters: the view ray
+            // marched through the height field, so a ridge in front hides what lies behind it.
+            work.relief_marches += 1;
+            let w = surface_coords(v, p_u, p_v, n);
+            let dir = Vec3::new(if flip { -w.x } else { w.x }, w.y, w.z);
+            let height = |q: Vec2| b.map.height(st_of(&b.st_of_uv, q).as_vec2());
+            uv = relief_uv(height, uv, dir, b.map.highest(), RELIEF_STEPS);
+        } else if r.parallax {
             // Parallax mapping (texture::bump::parallax_uv) in surface parameters: the lookup
             // moves to where the ray towards the viewer meets the height field's level.
             work.parallax_lookups += 1;

@@ -544,6 +544,7 @@ impl BumpSpec {
                     field("bump_shadows", Kind::Boolean),
                     field("back_side", Kind::Boolean),
                     field("shadow_method", choice(&["march", "horizon_map"])),
+                    field("relief", Kind::Boolean),
                     field(
                         "horizon_directions",
                         integer(MIN_DIRECTIONS as u64, MAX_DIRECTIONS as u64),
@@ -595,6 +596,9 @@ pub struct BumpRepairs {
     pub back_side: bool,
     pub shadow_method: ShadowMethod,
     pub horizon_directions: u32,
+    /// With `parallax`: march the view ray through the height field (steep parallax / relief
+    /// mapping) instead of the one-lookup offset, so that bumps hide each other.
+    pub relief: bool,
 }
 
 impl Default for BumpRepairs {
@@ -606,6 +610,7 @@ impl Default for BumpRepairs {
             back_side: false,
             shadow_method: ShadowMethod::March,
             horizon_directions: 8,
+            relief: false,
         }
     }
 }

@@ -29,6 +29,8 @@ pub struct BumpMap {
     texture: Texture<f32>,
     scale: f32,
     wrap: Wrap,
+    /// The greatest height `b` takes (the top of the relief march).
+    highest: f32,
 }
 
 /// The finite differences of one lookup, with their terms (for the calculation widget).
@@ -50,10 +52,17 @@ impl BumpMap {
     /// A bump map from a raster image; `scale` must be finite (0 flattens it).
     pub fn new(texture: Texture<f32>, scale: f32, wrap: Wrap) -> Result<BumpMap, Error> {
         check_range("scale", scale as f64, -1e6, 1e6)?;
+        let highest = texture
+            .texels()
+            .iter()
+            .map(|&t| t * scale)
+            .filter(|h| h.is_finite())
+            .fold(0.0f32, f32::max);
         Ok(BumpMap {
             texture,
             scale,
             wrap,
+            highest,
         })
     }
 
@@ -63,6 +72,11 @@ impl BumpMap {
 
     pub fn wrap(&self) -> Wrap {
         self.wrap
+    }
+
+    /// The greatest height of the map (at least 0).
+    pub fn highest(&self) -> f32 {
+        self.highest
     }
 
     /// Heights per texel value.
@@ -319,6 +333,47 @@ pub fn parallax_uv(bump: &BumpMap, uv: Vec2, view: Vec3) -> Vec2 {
     uv + h * Vec2::new(view.x, view.y) / vn
 }
 
+/// Steep parallax (relief) mapping, the repair for grazing angles where bumps hide each other:
+/// the ray from the base point `uv` towards the viewer (`view` as in [`parallax_uv`]) is marched
+/// down through the height field `height` from the top of the relief (`highest`, where the ray
+/// is at `t = highest/V_n`) in `steps` equal steps of `t`; the first sample below the heights
+/// is the first surface the eye meets, refined by the secant between it and the sample before.
+/// Returns the texture coordinate seen there, `uv + t·(V_u, V_v)`. Unlike [`parallax_uv`],
+/// which reads the height at `uv` alone, a ridge in front of the point hides it. `V_n` is
+/// clamped to at least 0.05; a non-finite input, `V_n ≤ 0` or `steps = 0` gives `uv` back, as
+/// does a ray that stays above the heights all the way down (a negative height at `uv`).
+pub fn relief_uv(
+    height: impl Fn(Vec2) -> f32,
+    uv: Vec2,
+    view: Vec3,
+    highest: f32,
+    steps: u32,
+) -> Vec2 {
+    let no_relief = highest.is_nan() || highest <= 0.0;
+    if !view.is_finite() || !uv.is_finite() || view.z <= 0.0 || steps == 0 || no_relief {
+        return uv;
+    }
+    let vz = view.z.max(0.05);
+    let dir = Vec2::new(view.x, view.y);
+    let t_max = highest / vz;
+    // d(t) = ray height − field height: positive above the surface.
+    let d = |t: f32| t * vz - height(uv + dir * t);
+    let mut prev = (t_max, d(t_max));
+    if prev.1 <= 0.0 {
+        return uv + dir * t_max;
+    }
+    for k in 1..=steps {
+        let t = t_max * (1.0 - k as f32 / steps as f32);
+        let dk = d(t);
+        if dk <= 0.0 {
+            let a = prev.1 / (prev.1 - dk);
+            return uv + dir * (prev.0 + (t - prev.0) * a);
+        }
+        prev = (t, dk);
+    }
+    uv
+}
+
 /// Repair for missing bump shadows: whether the point `uv` of the height field is lit by a
 /// light in direction `light` (surface coordinates as in [`parallax_uv`]), by marching the ray
 /// towards the light over the height field: `steps` samples spaced one texel apart; lit (1) if
@@ -381,6 +436,37 @@ mod tests {
             bump_normal(Vec3::X, Vec3::Y, Vec3::Z, f32::NAN, 0.0),
             Vec3::Z
         );
+    }
+
+    /// A plateau of height H for u > ½ seen from the −u side at a point under it: where the ray
+    /// towards the eye leaves the plateau's top before u = ½ it meets the wall instead, so the
+    /// eye sees the wall at u = ½; plain parallax reads the height at the point only and looks
+    /// past the wall onto the floor.
+    #[test]
+    fn relief_mapping_sees_the_wall_parallax_looks_through() {
+        let h = 0.1f32;
+        let plateau = |p: Vec2| if p.x > 0.5 { h } else { 0.0 };
+        let view = Vec3::new(-1.0, 0.0, 0.5); // per unit of height: 2 of u
+        let uv = Vec2::new(0.6, 0.3);
+        // The top is at t = H/V_n = 0.2, u = 0.6 − 0.2 = 0.4 < ½: beyond the wall.
+        let steps = 64;
+        let r = relief_uv(plateau, uv, view, h, steps);
+        let step_u = h / view.z / steps as f32; // one march step in u
+        assert!((r.x - 0.5).abs() <= step_u + 1e-6, "{r}");
+        assert_eq!(r.y, 0.3);
+        let naive = uv + h * Vec2::new(view.x, view.y) / view.z;
+        assert!((naive.x - 0.4).abs() < 1e-6);
+        // Where the top is reached above the plateau both agree: u = 0.9 − 0.2 = 0.7.
+        let far = Vec2::new(0.9, 0.3);
+        assert!((relief_uv(plateau, far, view, h, steps).x - 0.7).abs() < 1e-6);
+        // A flat field and degenerate input leave the point where it is.
+        assert_eq!(relief_uv(|_| 0.0, uv, view, 0.0, steps), uv);
+        assert_eq!(
+            relief_uv(plateau, uv, Vec3::new(1.0, 0.0, -0.2), h, steps),
+            uv
+        );
+        assert_eq!(relief_uv(plateau, uv, Vec3::NAN, h, steps), uv);
+        assert_eq!(relief_uv(plateau, uv, view, h, 0), uv);
     }
 
     #[test]

@@ -1895,7 +1895,12 @@ export type SolidSpec = { pattern: Solid, seed: number, scale: number, tint: Rgb
 
 export type BumpSpec = { image: ImageSource, scale: number, wrap: Wrap, m_t: TextureSurface, repairs: BumpRepairs, };
 
-export type BumpRepairs = { parallax: boolean, face_viewer: boolean, bump_shadows: boolean, back_side: boolean, shadow_method: ShadowMethod, horizon_directions: number, };
+export type BumpRepairs = { parallax: boolean, face_viewer: boolean, bump_shadows: boolean, back_side: boolean, shadow_method: ShadowMethod, horizon_directions: number, 
+/**
+ * With `parallax`: march the view ray through the height field (steep parallax / relief
+ * mapping) instead of the one-lookup offset, so that bumps hide each other.
+ */
+relief: boolean, };
 
 export type ShadowMethod = "march" | "horizon_map";
 
@@ -2035,7 +2040,11 @@ tangents_analytic: number, tangents_from_uv: number,
  * Fragments whose bump normal was computed without a tangent frame (none could be had):
  * the interpolated normal is used.
  */
-tangents_missing: number, parallax_lookups: number, shadow_marches: number, 
+tangents_missing: number, parallax_lookups: number, 
+/**
+ * Fragments whose lookup came from the relief march ([`RELIEF_STEPS`] height reads each).
+ */
+relief_marches: number, shadow_marches: number, 
 /**
  * Bump shadows read from the horizon map (8 texel reads each) instead of marched.
  */
@@ -2102,7 +2111,11 @@ tangents_analytic: number, tangents_from_uv: number,
  * Fragments whose bump normal was computed without a tangent frame (none could be had):
  * the interpolated normal is used.
  */
-tangents_missing: number, parallax_lookups: number, shadow_marches: number, 
+tangents_missing: number, parallax_lookups: number, 
+/**
+ * Fragments whose lookup came from the relief march ([`RELIEF_STEPS`] height reads each).
+ */
+relief_marches: number, shadow_marches: number, 
 /**
  * Bump shadows read from the horizon map (8 texel reads each) instead of marched.
  */
@@ -2235,9 +2248,9 @@ export type ProceduralSlice = { solid: SolidSpec, z: number, extent: number, };
 
 export type TextureChain = { surface: MappedSurface, m_t: TextureSurface, look: Look, image: ImageSource, filter: FilterMethod, };
 
-export type MappedSurface = { "type": "plane", origin: [number, number, number], edge_u: [number, number, number], edge_v: [number, number, number], } | { "type": "quarter_cylinder", radius: number, height: number, };
-
 export type Look = { eye: [number, number, number], look_at: [number, number, number], up: [number, number, number], fov_deg: number, };
+
+export type MappedSurface = { "type": "plane", origin: [number, number, number], edge_u: [number, number, number], edge_v: [number, number, number], } | { "type": "quarter_cylinder", radius: number, height: number, };
 
 export type ChainStats = { m_t: TextureSurface, m_t_inverse: TextureSurface, determinant: number, 
 /**
