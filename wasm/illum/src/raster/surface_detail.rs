@@ -7,11 +7,14 @@
 //! colour), evaluated with the bump-mapped normal, plus `k_r` times the environment seen along
 //! `R = 2(N'·V)N' − V`.
 
-use crate::scene::detail::BumpRepairs;
+use crate::scene::detail::{BumpRepairs, ShadowMethod};
 use crate::shading::{Coefficients, Lighting};
-use crate::texture::bump::{back_side_factor, bump_normal, face_viewer, height_field_shadow};
+use crate::texture::bump::{
+    back_side_factor, bump_normal, face_viewer, height_field_shadow, relief_uv,
+};
 use crate::texture::environment::{reflect_f32, CubeMap, DirectionMap};
 use crate::texture::filter::{FilterStats, MAX_LEVELS};
+use crate::texture::horizon::{HorizonMap, MARCH_STEPS, SOFTNESS};
 use crate::texture::multitexture::{with_annotation, with_dirt, with_light_map};
 use crate::texture::{BumpMap, Footprint, Prepared, SolidTexture, TextureSurface};
 use glam::{DVec2, Vec2, Vec3};
@@ -33,12 +36,17 @@ pub struct SolidLayer {
     pub tint: Vec3,
 }
 
+/// Steps of the relief march down through the height field.
+pub const RELIEF_STEPS: u32 = 32;
+
 /// A bump map over texture space, with `M_T⁻¹` and the repairs switched on.
 #[derive(Debug, Clone)]
 pub struct BumpLayer {
     pub map: BumpMap,
     pub st_of_uv: TextureSurface,
     pub repairs: BumpRepairs,
+    /// The horizon map of `map` when the bump shadows read one.
+    pub horizon: Option<HorizonMap>,
 }
 
 /// An environment map in one of its parametrizations.
@@ -137,7 +145,11 @@ pub struct DetailWork {
     /// the interpolated normal is used.
     pub tangents_missing: u64,
     pub parallax_lookups: u64,
+    /// Fragments whose lookup came from the relief march ([`RELIEF_STEPS`] height reads each).
+    pub relief_marches: u64,
     pub shadow_marches: u64,
+    /// Bump shadows read from the horizon map (8 texel reads each) instead of marched.
+    pub horizon_lookups: u64,
     pub environment_lookups: u64,
     /// Background pixels that show the environment along their view ray.
     pub background_lookups: u64,
@@ -174,7 +186,9 @@ impl std::ops::AddAssign<&DetailWork> for DetailWork {
         self.tangents_from_uv += o.tangents_from_uv;
         self.tangents_missing += o.tangents_missing;
         self.parallax_lookups += o.parallax_lookups;
+        self.relief_marches += o.relief_marches;
         self.shadow_marches += o.shadow_marches;
+        self.horizon_lookups += o.horizon_lookups;
         self.environment_lookups += o.environment_lookups;
         self.background_lookups += o.background_lookups;
     }
@@ -214,6 +228,9 @@ pub struct FragmentNormals {
     pub n_prime: [f32; 3],
     /// The texture-space point the bump map was read at (after parallax).
     pub st: [f64; 2],
+    /// The light's direction in the height field's coordinates `(Δs, Δt, Δheight)` where the
+    /// bump-shadow repair is on.
+    pub light_st: Option<[f32; 3]>,
 }
 
 /// `(s, t) = M_T⁻¹(u, v)`.
@@ -279,7 +296,15 @@ impl Detail<'_> {
         let p_u = if flip { -p_u } else { p_u };
         let mut uv = f.uv;
         let r = b.repairs;
-        if r.parallax {
+        if r.parallax && r.relief {
+            // Steep parallax (texture::bump::relief_uv) in surface parameters: the view ray
+            // marched through the height field, so a ridge in front hides what lies behind it.
+            work.relief_marches += 1;
+            let w = surface_coords(v, p_u, p_v, n);
+            let dir = Vec3::new(if flip { -w.x } else { w.x }, w.y, w.z);
+            let height = |q: Vec2| b.map.height(st_of(&b.st_of_uv, q).as_vec2());
+            uv = relief_uv(height, uv, dir, b.map.highest(), RELIEF_STEPS);
+        } else if r.parallax {
             // Parallax mapping (texture::bump::parallax_uv) in surface parameters: the lookup
             // moves to where the ray towards the viewer meets the height field's level.
             work.parallax_lookups += 1;
@@ -302,17 +327,25 @@ impl Detail<'_> {
             np = face_viewer(np, v, 0.05);
         }
         let mut shadowing = 1.0;
+        let mut light_st = None;
         if let Some(l) = l {
             if r.bump_shadows {
-                work.shadow_marches += 1;
+                // The light in the height field's coordinates: the change of (s, t) and of
+                // height along L.
                 let w = surface_coords(l, p_u, p_v, n);
                 let d = dst_of(m, Vec2::new(if flip { -w.x } else { w.x }, w.y));
-                shadowing *= height_field_shadow(
-                    &b.map,
-                    st.as_vec2(),
-                    Vec3::new(d.x as f32, d.y as f32, w.z),
-                    48,
-                );
+                let light = Vec3::new(d.x as f32, d.y as f32, w.z);
+                light_st = Some(light.to_array());
+                shadowing *= match (&b.horizon, r.shadow_method) {
+                    (Some(h), ShadowMethod::HorizonMap) => {
+                        work.horizon_lookups += 1;
+                        h.shadow(st.as_vec2(), light, SOFTNESS)
+                    }
+                    _ => {
+                        work.shadow_marches += 1;
+                        height_field_shadow(&b.map, st.as_vec2(), light, MARCH_STEPS)
+                    }
+                };
             }
             if r.back_side {
                 shadowing *= back_side_factor(n, l, 0.15);
@@ -326,6 +359,7 @@ impl Detail<'_> {
             b_v,
             n_prime: np.to_array(),
             st: st.to_array(),
+            light_st,
         };
         (np, uv, shadowing, Some(normals))
     }

@@ -1895,7 +1895,14 @@ export type SolidSpec = { pattern: Solid, seed: number, scale: number, tint: Rgb
 
 export type BumpSpec = { image: ImageSource, scale: number, wrap: Wrap, m_t: TextureSurface, repairs: BumpRepairs, };
 
-export type BumpRepairs = { parallax: boolean, face_viewer: boolean, bump_shadows: boolean, back_side: boolean, };
+export type BumpRepairs = { parallax: boolean, face_viewer: boolean, bump_shadows: boolean, back_side: boolean, shadow_method: ShadowMethod, horizon_directions: number, 
+/**
+ * With `parallax`: march the view ray through the height field (steep parallax / relief
+ * mapping) instead of the one-lookup offset, so that bumps hide each other.
+ */
+relief: boolean, };
+
+export type ShadowMethod = "march" | "horizon_map";
 
 export type EnvironmentSource = { "type": "sky" } & Sky | { "type": "room" } & Room | { "type": "upload", data: string, };
 
@@ -2033,7 +2040,15 @@ tangents_analytic: number, tangents_from_uv: number,
  * Fragments whose bump normal was computed without a tangent frame (none could be had):
  * the interpolated normal is used.
  */
-tangents_missing: number, parallax_lookups: number, shadow_marches: number, environment_lookups: number, 
+tangents_missing: number, parallax_lookups: number, 
+/**
+ * Fragments whose lookup came from the relief march ([`RELIEF_STEPS`] height reads each).
+ */
+relief_marches: number, shadow_marches: number, 
+/**
+ * Bump shadows read from the horizon map (8 texel reads each) instead of marched.
+ */
+horizon_lookups: number, environment_lookups: number, 
 /**
  * Background pixels that show the environment along their view ray.
  */
@@ -2096,7 +2111,15 @@ tangents_analytic: number, tangents_from_uv: number,
  * Fragments whose bump normal was computed without a tangent frame (none could be had):
  * the interpolated normal is used.
  */
-tangents_missing: number, parallax_lookups: number, shadow_marches: number, environment_lookups: number, 
+tangents_missing: number, parallax_lookups: number, 
+/**
+ * Fragments whose lookup came from the relief march ([`RELIEF_STEPS`] height reads each).
+ */
+relief_marches: number, shadow_marches: number, 
+/**
+ * Bump shadows read from the horizon map (8 texel reads each) instead of marched.
+ */
+horizon_lookups: number, environment_lookups: number, 
 /**
  * Background pixels that show the environment along their view ray.
  */
@@ -2183,15 +2206,35 @@ export type TextureFilter = { tilt_deg: number, size: number, check: number, rep
 /**
  * A difference of `1/gain` shows at full colour.
  */
-gain: number, };
+gain: number, 
+/**
+ * Whether to draw the exact reference and the differences from it. Off, a frame while a
+ * control is dragged: the filtered pictures alone, unless the reference of this view is
+ * already kept (then everything, as with it on).
+ */
+exact: boolean, };
 
-export type FilterCompareStats = { reference_ms: number, covered_pixels: number, methods: Array<FilterMethodStats>, };
+export type FilterCompareStats = { 
+/**
+ * Whether the exact reference (first picture) and the differences are in the images:
+ * then they are `[exact, m₀, m₀ − exact, m₁, …]`, else the filtered `[m₀, m₁, …]` alone.
+ */
+exact: boolean, 
+/**
+ * The time the reference took when it was made (it is kept per view).
+ */
+reference_ms: number | null, covered_pixels: number, methods: Array<FilterMethodStats>, 
+/**
+ * The minification at the picture's centre: `ρ = max(|dx|, |dy|)` of its footprint in
+ * texels per pixel (the knob of the filters' error curves).
+ */
+centre_minification: number | null, };
 
 export type FilterMethodStats = { method: FilterMethod, 
 /**
- * Against the exact area average, over the covered pixels.
+ * Against the exact area average, over the covered pixels (none without the reference).
  */
-rmse: number, ms: number, work: DetailWork, 
+rmse: number | null, ms: number, work: DetailWork, 
 /**
  * Mip levels (of those built) this frame never read.
  */
@@ -2205,9 +2248,9 @@ export type ProceduralSlice = { solid: SolidSpec, z: number, extent: number, };
 
 export type TextureChain = { surface: MappedSurface, m_t: TextureSurface, look: Look, image: ImageSource, filter: FilterMethod, };
 
-export type MappedSurface = { "type": "plane", origin: [number, number, number], edge_u: [number, number, number], edge_v: [number, number, number], } | { "type": "quarter_cylinder", radius: number, height: number, };
-
 export type Look = { eye: [number, number, number], look_at: [number, number, number], up: [number, number, number], fov_deg: number, };
+
+export type MappedSurface = { "type": "plane", origin: [number, number, number], edge_u: [number, number, number], edge_v: [number, number, number], } | { "type": "quarter_cylinder", radius: number, height: number, };
 
 export type ChainStats = { m_t: TextureSurface, m_t_inverse: TextureSurface, determinant: number, 
 /**
@@ -2360,3 +2403,38 @@ b: [number, number], b_u: [number, number], b_v: [number, number], };
 export type ImageCheck = { image: ImageSource, };
 
 export type ImageInfo = { width: number, height: number, };
+
+export type HorizonAnswer = { 
+/**
+ * Whether the pixel shows the bump-mapped surface (else nothing was compared).
+ */
+hit: boolean, directions: number, 
+/**
+ * The light in height-field coordinates `(Δs, Δt, Δheight)`, and its elevation and
+ * azimuth there (where the horizon angles are measured: height against texture
+ * coordinates, not the scene's angles).
+ */
+light_st: [number, number, number] | null, elevation_deg: number | null, azimuth_deg: number | null, comparison: ShadowComparison | null, 
+/**
+ * Building the horizon map (once per height field and k), shading every comparison point
+ * from it, and marching every point.
+ */
+build_ms: number, horizon_ms: number, march_ms: number, 
+/**
+ * Why nothing was compared, when nothing was.
+ */
+message: string | null, };
+
+export type ShadowComparison = { points: number, 
+/**
+ * Points where one says lit (factor ≥ ½) and the other shadowed.
+ */
+disagree: number, 
+/**
+ * RMSE of the horizon map's factor against the march's 0/1.
+ */
+rmse: number, 
+/**
+ * Points the march finds lit.
+ */
+lit: number, };
