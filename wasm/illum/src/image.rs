@@ -104,17 +104,26 @@ impl RgbaImage {
     }
 }
 
-/// Maps [0, 1] to [0, 255] with rounding; values outside are clamped and NaN becomes 0
-/// (`max` returns the other operand for NaN, and the float-to-int cast saturates).
+/// Maps [0, 1] to [0, 255] with rounding; values outside are clamped and NaN becomes 0.
 #[inline]
 pub fn to_byte(v: f32) -> u8 {
-    // Not `clamp`: that keeps a NaN, and `max` is what turns it into 0.
-    #[allow(clippy::manual_clamp)]
-    let x = v.max(0.0).min(1.0) * 255.0 + 0.5;
-    // SAFETY: `x` lies in [0.5, 255.5]: `max` turns NaN into 0 and the clamp bounds the rest,
-    // so truncating it to u8 is exact. (The checked `as` cast costs as much again as the rest
-    // of the conversion, and every renderer converts every channel of every frame.)
-    unsafe { x.min(255.0).to_int_unchecked::<u8>() }
+    // Comparisons, not `clamp` (which keeps a NaN) nor `max`/`min`: in wasm those are calls to
+    // `fmaxf`/`fminf` (Rust's NaN rules are not the instruction's), six per pixel. A NaN fails
+    // `v > 0` and becomes 0.
+    let c = if v > 0.0 {
+        if v < 1.0 {
+            v
+        } else {
+            1.0
+        }
+    } else {
+        0.0
+    };
+    let x = c * 255.0 + 0.5;
+    // SAFETY: `x` lies in [0.5, 255.5] (`c` in [0, 1]), and `x < 255` picks 255 for the top of
+    // the range, so the truncation to u8 is exact. (The checked `as` cast costs as much again as
+    // the rest of the conversion, and every renderer converts every channel of every frame.)
+    unsafe { (if x < 255.0 { x } else { 255.0 }).to_int_unchecked::<u8>() }
 }
 
 /// How intensities above 1 are shown: clamped (the default: over-exposed pixels saturate), or

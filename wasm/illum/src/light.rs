@@ -346,7 +346,22 @@ impl<V: Vector> LightAt<V> {
     /// spotlight's cone, behind the area light's emitting side. `rng` jitters stratified and
     /// random area samples; without one (the rasterizer, which casts no shadows and so has no
     /// noise to average) they sit at the cell centres.
+    #[inline(always)]
     pub fn incident(&self, p: V, k: u32, rng: Option<&mut Rng>) -> Option<Incident<V>> {
+        // The directional light, the rasterizer's usual one, inline in the per-pixel loop; the
+        // others (a square root, attenuation, a cone, area samples) behind one call.
+        if let LightAt::Directional { l, intensity } = *self {
+            return Some(Incident {
+                l,
+                intensity,
+                distance: V::S::from_f64(f64::INFINITY),
+            });
+        }
+        self.incident_positioned(p, k, rng)
+    }
+
+    #[inline(never)]
+    fn incident_positioned(&self, p: V, k: u32, rng: Option<&mut Rng>) -> Option<Incident<V>> {
         let toward = |position: V| {
             let d = position - p;
             let len2 = d.length_squared();
