@@ -269,6 +269,10 @@ test('the German slide (108): every label of its widget is German, the English s
   const aria = await root.locator('.mp-controls [data-param]').evaluateAll((els) => els.map((e) => e.getAttribute('aria-label')));
   expect(aria).toEqual(['Texturfilter', 'M_T-Koeffizient a u', 'M_T-Koeffizient b u', 'M_T-Koeffizient c u', 'M_T-Koeffizient a v', 'M_T-Koeffizient b v', 'M_T-Koeffizient c v']);
   for (const label of await root.locator('canvas').evaluateAll((els) => els.map((e) => e.getAttribute('aria-label')))) expect(label).toContain('klicken oder ziehen');
+  // The kit's own buttons too, and the widget says its language.
+  await expect(root).toHaveAttribute('lang', 'de');
+  await expect(root.locator('[data-role=export]')).toHaveAttribute('aria-label', 'das Bild des Widgets als PNG-Datei speichern');
+  await expect(root.locator('[data-role=cancel]')).toHaveText('abbrechen');
   // The status line, with the core's skipped work in German (the slide's mip-map magnifies
   // near the eye: no second mip level there).
   expect((await attr(page, 'texture-dt', 'data-state')).filter).toBe('mipmap');
@@ -368,5 +372,84 @@ test('every choice a mapping widget offers renders without an error', async ({ p
     }
   }
   expect(bad).toEqual([]);
+  expect(problems.list).toEqual([]);
+});
+
+/** A PNG of `w × h` RGB pixels from `rgb(x, y)` (8 bits, no filter), encoded here with zlib;
+ * `claim` overrides the size written into the header (a file that lies about its size). */
+async function png(w: number, h: number, rgb: (x: number, y: number) => [number, number, number], claim?: [number, number]): Promise<Buffer> {
+  const { deflateSync } = await import('node:zlib');
+  const table = Array.from({ length: 256 }, (_, n) => {
+    let c = n;
+    for (let k = 0; k < 8; k++) c = c & 1 ? 0xedb88320 ^ (c >>> 1) : c >>> 1;
+    return c >>> 0;
+  });
+  const crc = (b: Buffer) => {
+    let c = 0xffffffff;
+    for (const x of b) c = table[(c ^ x) & 0xff] ^ (c >>> 8);
+    return (c ^ 0xffffffff) >>> 0;
+  };
+  const chunk = (kind: string, data: Buffer) => {
+    const body = Buffer.concat([Buffer.from(kind, 'ascii'), data]);
+    const out = Buffer.alloc(12 + data.length);
+    out.writeUInt32BE(data.length, 0);
+    body.copy(out, 4);
+    out.writeUInt32BE(crc(body), 8 + data.length);
+    return out;
+  };
+  const head = Buffer.alloc(13);
+  head.writeUInt32BE(claim?.[0] ?? w, 0);
+  head.writeUInt32BE(claim?.[1] ?? h, 4);
+  head.set([8, 2, 0, 0, 0], 8);
+  const rows = Buffer.alloc(h * (1 + 3 * w));
+  for (let y = 0; y < h; y++) for (let x = 0; x < w; x++) rows.set(rgb(x, y), y * (1 + 3 * w) + 1 + 3 * x);
+  return Buffer.concat([Buffer.from([137, 80, 78, 71, 13, 10, 26, 10]), chunk('IHDR', head), chunk('IDAT', deflateSync(rows)), chunk('IEND', Buffer.alloc(0))]);
+}
+
+test('environment example (100): the user’s own panorama surrounds the object; a file the core refuses changes nothing', async ({ page, problems }) => {
+  await page.goto('./#/100');
+  const id = 'envmap-example';
+  const root = page.locator(W(id));
+  await expect(root).toHaveAttribute('data-ready', 'true');
+  const input = root.locator('input[type=file]');
+  const note = root.locator('[data-role=upload-note]');
+  const before = await canvasHash(page, `${W(id)} canvas`);
+  const state0 = await root.getAttribute('data-state');
+  // A header that claims 50,000 × 50,000 pixels: refused by the core's limits, with its reason.
+  await input.setInputFiles({ name: 'huge.png', mimeType: 'image/png', buffer: await png(2, 2, () => [255, 0, 0], [50_000, 50_000]) });
+  await expect(note).toHaveAttribute('data-bad', 'true');
+  await expect(note).toContainText('huge.png');
+  await expect(note).toContainText('Nothing was changed');
+  // Not an image at all.
+  await input.setInputFiles({ name: 'notes.png', mimeType: 'image/png', buffer: Buffer.from('not a picture') });
+  await expect(note).toContainText('notes.png');
+  await expect(note).toHaveAttribute('data-bad', 'true');
+  expect(await canvasHash(page, `${W(id)} canvas`)).toBe(before);
+  expect(await root.getAttribute('data-state')).toBe(state0);
+  // A uniformly green panorama: every lookup of the map returns green, so the unfolded map (the
+  // last picture) is green wherever it is drawn, and the state now holds the upload.
+  await input.setInputFiles({ name: 'green.png', mimeType: 'image/png', buffer: await png(16, 8, () => [0, 200, 0]) });
+  await expect(note).toHaveAttribute('data-bad', 'false');
+  await expect.poll(async () => JSON.parse((await root.getAttribute('data-state')) ?? '{}').material?.environment?.source?.type).toBe('upload');
+  await expect.poll(() => canvasHash(page, `${W(id)} canvas`)).not.toBe(before);
+  const mean = await page.evaluate((sel) => {
+    const cs = [...document.querySelectorAll<HTMLCanvasElement>(sel)];
+    const c = cs[cs.length - 1];
+    const d = c.getContext('2d')!.getImageData(0, 0, c.width, c.height).data;
+    const m = [0, 0, 0];
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      if (d[i] + d[i + 1] + d[i + 2] === 0) continue;
+      m[0] += d[i];
+      m[1] += d[i + 1];
+      m[2] += d[i + 2];
+      n++;
+    }
+    return { m: m.map((x) => x / Math.max(1, n)), n };
+  }, `${W(id)} .mp-fig canvas`);
+  expect(mean.n).toBeGreaterThan(100);
+  expect(mean.m[1]).toBeGreaterThan(100);
+  expect(mean.m[0]).toBeLessThan(30);
+  expect(mean.m[2]).toBeLessThan(30);
   expect(problems.list).toEqual([]);
 });

@@ -39,6 +39,7 @@ const source: ControlSpec = {
   ],
   values: { sky: ENV.environment.source, room: { type: 'room' } },
 };
+const upload: ControlSpec = { path: 'material.environment.source', label: 'your own surroundings <small>(PNG, JPEG or HDR, lat–long)</small>', kind: 'upload' };
 const blur: ControlSpec = { path: 'material.environment.blur', label: 'blur <small>(map level)</small>', kind: 'slider', min: 0, max: 6, step: 0.5, digits: 1 };
 
 /** Levels of the map never read, from the per-level counts of the frame's work. */
@@ -126,7 +127,7 @@ export const ENV_PRESETS: Record<string, Config> = {
     objects(['sphere', 'teapot', 'cylinder', 'cube']),
     orbit,
   ]),
-  'envmap-example': envmap((p) => (p.object = 'sphere'), [source, objects(['sphere', 'teapot', 'cylinder', 'cube']), mapKind, orbit, { path: 'background', label: 'show the surroundings', kind: 'toggle' }]),
+  'envmap-example': envmap((p) => (p.object = 'sphere'), [source, upload, objects(['sphere', 'teapot', 'cylinder', 'cube']), mapKind, orbit, { path: 'background', label: 'show the surroundings', kind: 'toggle' }]),
   'envmap-filtering': envmap((p) => (p.material.environment.blur = 3), [blur, { path: 'material.environment.area', label: 'average the reflected pixel area', kind: 'toggle' }, objects(['teapot', 'sphere']), orbit], true),
   'envmap-example-room': envmap(
     (p) => {

@@ -10,9 +10,10 @@ import type { RenderResult } from '../engine/client';
 import type { Image } from '../engine/protocol';
 import { onDrag, pointerLocal } from '../ui/canvas';
 import { offered, select, slider, toggle } from '../ui/controls';
-import { Kit } from '../ui/kit';
+import { Kit, type ChromeWords } from '../ui/kit';
 import type { MountFn } from '../ui/registry';
 import { curvesPanel } from './mapping-plot';
+import { uploadControl } from './mapping-upload';
 import { getPath, layout, paint, setPath, showRows, type Mark } from './mapping-view';
 import './mapping.css';
 
@@ -25,7 +26,7 @@ export type Params = any;
 export interface ControlSpec {
   path: string;
   label: string;
-  kind: 'slider' | 'select' | 'toggle';
+  kind: 'slider' | 'select' | 'toggle' | 'upload';
   min?: number;
   max?: number;
   step?: number;
@@ -86,13 +87,14 @@ export interface Config {
    * the full frame. */
   progressive?: { fast: (p: Params) => Params; pictures: number[]; status: (stats: Params, p: Params) => string };
   /** The widget's own words in another language (the German slide). */
-  words?: { probeHint: string; frame: string; core: string };
+  words?: { probeHint: string; frame: string; core: string; chrome?: ChromeWords };
 }
 
 export function widget(id: string, cfg: Config): MountFn {
   return (root, ctx) => {
     const ENTRY = catalog.scene(cfg.entry);
     const kit = new Kit(root, ctx, layout(id, cfg.captions, !!cfg.plot, cfg.columns ?? cfg.captions.length, cfg.order));
+    if (cfg.words?.chrome) kit.localize(cfg.words.chrome);
     const canvases = [...root.querySelectorAll<HTMLCanvasElement>('.mp-fig canvas')];
     const images: (Image | null)[] = canvases.map(() => null);
     let params: Params = catalog.defaults(ENTRY);
@@ -129,6 +131,15 @@ export function widget(id: string, cfg: Config): MountFn {
           const same = (k: string) => JSON.stringify(c.values![k]) === JSON.stringify(value) || (c.values![k] as Params)?.type === (value as Params)?.type;
           const current = c.values ? Object.keys(c.values).find(same) ?? Object.keys(c.values)[0] : String(value);
           box.append(select(c.path, c.label, c.options ?? [], current, (v) => set(c.values ? structuredClone(c.values[v]) : v)));
+        } else if (c.kind === 'upload' && cfg.extra) {
+          // Tried on the small second render (the map alone) before the widget takes it.
+          const extra = cfg.extra;
+          const trial = (v: unknown) => {
+            const p = structuredClone(params);
+            setPath(p, c.path, v);
+            return ctx.engine.render(`${id}:upload`, extra.entry, extra.params(p), 16, 16);
+          };
+          box.append(uploadControl(c.path, c.label, trial, set));
         } else {
           const on = c.on ?? true;
           const isOn = JSON.stringify(value) === JSON.stringify(on);
