@@ -14,6 +14,15 @@ const CHROME = `<div class="widget-progress-row"><progress class="widget-progres
   <div class="widget-error" data-role="error" role="alert" hidden></div>
   <div class="widget-notice" data-role="notice" hidden></div>`;
 
+/** The chrome's own words, for a widget shown in another language. */
+export interface ChromeWords {
+  lang: string;
+  cancel: string;
+  cancelAria: string;
+  exportTitle: string;
+  exportAria: string;
+}
+
 /** How long a computation runs before its progress bar (and cancel button) appear. */
 const REVEAL_MS = 250;
 
@@ -40,6 +49,17 @@ export class Kit {
     this.q('cancel').addEventListener('click', () => this.cancel());
     this.q('export').addEventListener('click', () => void this.exportPng());
     this.onDestroy(ctx.engine.onCrash((msg) => this.showError(`${msg} — the engine was restarted; change any control to continue.`)));
+  }
+
+  /** The chrome's words in another language (`lang` is set on the widget for screen readers). */
+  localize(w: ChromeWords) {
+    this.root.lang = w.lang;
+    const cancel = this.q('cancel');
+    cancel.textContent = w.cancel;
+    cancel.setAttribute('aria-label', w.cancelAria);
+    const png = this.q('export');
+    png.title = w.exportTitle;
+    png.setAttribute('aria-label', w.exportAria);
   }
 
   q<T extends HTMLElement = HTMLElement>(role: string): T {

@@ -87,7 +87,16 @@ function chain(words: string[], controls: ControlSpec[], from: 0 | 2 = 0): Confi
         : german
           ? ` · ausgelassen: ${st.inverse.filter.skipped.map((s: Params) => `${de(s.work)} ×${countDe(s.count)} (${de(s.reason)})`).join(', ')}`
           : ` · skipped: ${st.inverse.filter.skipped.map((s: Params) => `${s.work} ×${count(s.count)} (${s.reason})`).join(', ')}`),
-    ...(german ? { words: { probeHint: 'klicken oder ziehen, um ein Pixel abzufragen, oder die Sonde mit den Pfeiltasten bewegen', frame: 'Bild', core: 'Kern' } } : {}),
+    ...(german
+      ? {
+          words: {
+            probeHint: 'klicken oder ziehen, um ein Pixel abzufragen, oder die Sonde mit den Pfeiltasten bewegen',
+            frame: 'Bild',
+            core: 'Kern',
+            chrome: { lang: 'de', cancel: 'abbrechen', cancelAria: 'die Berechnung abbrechen', exportTitle: 'das Bild als PNG speichern', exportAria: 'das Bild des Widgets als PNG-Datei speichern' },
+          },
+        }
+      : {}),
     probe: {
       trace: 'texture-chain-probe',
       // The first picture listed is the one probed at the start.
