@@ -99,16 +99,18 @@ const SPLIT_PIXELS = 128 * 128;
  * worker that finishes early take another, so a busy core evens out, and latest-wins can stop a
  * long frame between bands. */
 const BANDS_PER_WORKER = 2;
-/** A frame whose slowest band took less than this (ms) gets one band per worker: each band has
- * a fixed cost (the request, the vertices, every triangle's test against the band), and the
- * balanced split already evens out the work. */
+/** A frame whose last time shared by the workers (the bands' sum over the pool's size) was less
+ * than this (ms) gets one band per worker: each band has a fixed cost (the request, the
+ * vertices, every triangle's test against the band), and the balanced split already evens out
+ * the work. (Judged by the whole frame, not its slowest band, so the choice does not flip with
+ * the number of bands.) */
 const ONE_BAND_PER_WORKER_MS = 20;
 
 export class Engine {
   readonly size: number;
   /** Per scene and screen size, the work per row learnt from its frames split by the pool, and
-   * the slowest band of the last one (ms). */
-  private readonly rowWork = new Map<string, { work: Float64Array; slowest: number }>();
+   * the bands' total time of the last one (ms). */
+  private readonly rowWork = new Map<string, { work: Float64Array; total: number }>();
   readonly stats: EngineStats = { sent: 0, dropped: 0, restarts: 0, cancelled: 0 };
   private slots: Slot[];
   private queue: Job[] = [];
@@ -214,7 +216,7 @@ export class Engine {
     const want = options.bands ?? 'auto';
     const key = `${scene} ${width}×${height}`;
     const learnt = want === 'auto' && !options.affinity ? this.rowWork.get(key) : undefined;
-    const perWorker = learnt && learnt.slowest < ONE_BAND_PER_WORKER_MS ? 1 : BANDS_PER_WORKER;
+    const perWorker = learnt && learnt.total / this.size < ONE_BAND_PER_WORKER_MS ? 1 : BANDS_PER_WORKER;
     const count = !entry?.bands ? 1 : want === 'auto' ? (width * height >= SPLIT_PIXELS ? this.size * perWorker : 1) : want;
     const bands = want === 'auto' ? balancedRows(height, count, learnt?.work) : splitRows(height, count);
     let done = 0;
@@ -233,7 +235,7 @@ export class Engine {
       const prior = this.rowWork.get(key)?.work;
       // Delete first, so the map's order is the order of use (the oldest goes first).
       this.rowWork.delete(key);
-      this.rowWork.set(key, { work: learnRows(height, prior, times), slowest: Math.max(...bandMs) });
+      this.rowWork.set(key, { work: learnRows(height, prior, times), total: bandMs.reduce((a, b) => a + b, 0) });
       if (this.rowWork.size > 64) this.rowWork.delete(this.rowWork.keys().next().value!);
     }
     const images = replies[0].images.map((first, i) => {
