@@ -175,9 +175,13 @@ pub fn from_rgb<T: AsRef<[f32; 3]>>(width: u32, height: u32, values: &[T]) -> Rg
     let mut img = RgbaImage::new(width, height);
     for (px, v) in img.pixels.chunks_exact_mut(4).zip(values) {
         let v = v.as_ref();
-        px[0] = to_byte(v[0]);
-        px[1] = to_byte(v[1]);
-        px[2] = to_byte(v[2]);
+        // Most of a frame is often background, black, and the image starts zeroed: only its
+        // alpha is written there (three comparisons instead of three conversions).
+        if v[0] != 0.0 || v[1] != 0.0 || v[2] != 0.0 {
+            px[0] = to_byte(v[0]);
+            px[1] = to_byte(v[1]);
+            px[2] = to_byte(v[2]);
+        }
         px[3] = 255;
     }
     let done = values.len().min(img.pixels.len() / 4);
