@@ -171,7 +171,12 @@ fn typescript() -> String {
     );
     // A type listed twice (by two parts of the lecture that both use it) is declared once; two
     // different declarations of one name are left for tsc to refuse.
-    let mut parts: Vec<String> = parts.into_iter().chain(closure.out).collect();
+    // The closure's declarations sorted by text (so by name): the order ts-rs visits a type's
+    // dependencies in differs between builds of the crate with different features (`-p illum`
+    // against `--workspace`), and the file must be the same from both.
+    let mut deps = closure.out;
+    deps.sort();
+    let mut parts: Vec<String> = parts.into_iter().chain(deps).collect();
     let mut seen = std::collections::HashSet::new();
     parts.retain(|p| seen.insert(p.clone()));
     let mut out = String::from(

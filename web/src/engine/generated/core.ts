@@ -2194,25 +2194,65 @@ max_slope: number,
  */
 max_normal_error_deg: number, };
 
+export type BumpMapStats = { width: number, height: number, 
+/**
+ * `[min, max]` of `b` (surface units) and of `b_u`, `b_v` (per unit of texture space).
+ */
+b: [number, number], b_u: [number, number], b_v: [number, number], };
+
+export type BumpMaps = { bump: BumpSpec, };
+
+export type ChainAnswer = { texture: [number, number] | null, surface: [number, number] | null, screen: [number, number] | null, point: [number, number, number] | null, 
+/**
+ * Fractions of the texture, surface and screen pictures.
+ */
+marks: [[number, number] | null, [number, number] | null, [number, number] | null], 
+/**
+ * The screen pixel's corners carried back to texture space (its footprint).
+ */
+footprint: [[number, number], [number, number], [number, number], [number, number]] | null, steps: Array<MappingStep>, };
+
+export type ChainProbe = { chain: TextureChain, width: number, height: number, space: Space, point: [number, number], };
+
+export type ChainStats = { m_t: TextureSurface, m_t_inverse: TextureSurface, determinant: number, 
+/**
+ * The surface's parameter domain `[0, u₁] × [0, v₁]`.
+ */
+domain: [number, number], inverse: InverseStats, };
+
+export type CylinderAnswer = { hit: boolean, radius: number, height: number, point: [number, number, number] | null, 
+/**
+ * `u = atan2(y, x)`, accurate to a rounding everywhere, and the slide's `cos⁻¹(x/r)`.
+ */
+u: number | null, u_acos: number | null, v: number | null, s: number | null, t: number | null, 
+/**
+ * Back again: `M_T` and the surface point from `(s, t)`, and how far it lands from the
+ * point (the round trip's error).
+ */
+round_trip: number | null, steps: Array<MappingStep>, };
+
+export type CylinderProbe = { cylinder: TextureCylinder, width: number, height: number, x: number, y: number, };
+
 export type Envmap = MappingScene;
 
-export type TextureSamples = MappingScene;
-
-export type SolidScene = MappingScene;
+export type EnvmapAnswer = { hit: boolean, point: [number, number, number] | null, 
+/**
+ * The (bump-mapped) unit normal, the unit direction towards the eye, and `R`.
+ */
+normal: [number, number, number] | null, view: [number, number, number] | null, reflect: [number, number, number] | null, n_dot_v: number | null, 
+/**
+ * Where `R` falls in the map's picture, and the pixel's area reflected onto it (the
+ * corners of `R ± ΔR_x/2 ± ΔR_y/2`).
+ */
+map: [number, number] | null, area: [[number, number], [number, number], [number, number], [number, number]] | null, 
+/**
+ * Where the view ray itself falls on the map when the pixel shows the background.
+ */
+background: [number, number] | null, };
 
 export type EnvmapImage = { environment: EnvironmentSpec, };
 
-export type TextureFilter = { tilt_deg: number, size: number, check: number, repeat: number, methods: Array<FilterMethod>, 
-/**
- * A difference of `1/gain` shows at full colour.
- */
-gain: number, 
-/**
- * Whether to draw the exact reference and the differences from it. Off, a frame while a
- * control is dragged: the filtered pictures alone, unless the reference of this view is
- * already kept (then everything, as with it on).
- */
-exact: boolean, };
+export type EnvmapProbe = { scene: Envmap, width: number, height: number, x: number, y: number, map_width: number, map_height: number, };
 
 export type FilterCompareStats = { 
 /**
@@ -2239,30 +2279,6 @@ rmse: number | null, ms: number, work: DetailWork,
  * Mip levels (of those built) this frame never read.
  */
 levels_never_sampled: number | null, };
-
-export type SurfaceDetail = { checks: number, tilt_deg: number, light: LightAngles, };
-
-export type SurfaceStats = { facets: SideStats, texture: SideStats, };
-
-export type ProceduralSlice = { solid: SolidSpec, z: number, extent: number, };
-
-export type TextureChain = { surface: MappedSurface, m_t: TextureSurface, look: Look, image: ImageSource, filter: FilterMethod, };
-
-export type Look = { eye: [number, number, number], look_at: [number, number, number], up: [number, number, number], fov_deg: number, };
-
-export type MappedSurface = { "type": "plane", origin: [number, number, number], edge_u: [number, number, number], edge_v: [number, number, number], } | { "type": "quarter_cylinder", radius: number, height: number, };
-
-export type ChainStats = { m_t: TextureSurface, m_t_inverse: TextureSurface, determinant: number, 
-/**
- * The surface's parameter domain `[0, u₁] × [0, v₁]`.
- */
-domain: [number, number], inverse: InverseStats, };
-
-export type InverseStats = { pixels: number, 
-/**
- * Rays cast: one per pixel centre, plus the neighbours' rays for the footprints.
- */
-rays: number, covered: number, filter: FilterStats, };
 
 export type FilterStats = { 
 /**
@@ -2294,17 +2310,17 @@ widened_boxes: number,
  */
 skipped: Skips, };
 
-export type Skips = Array<SkippedWork>;
+export type FilterStep = { "kind": "footprint", center: [number, number], dx: [number, number], dy: [number, number], size: number, bounding_box: [[number, number], [number, number]], } | { "kind": "nearest", texel: [number, number], value: number, } | { "kind": "bilinear", level: number, x: number, y: number, texels: [[number, number], [number, number], [number, number], [number, number]], values: [number, number, number, number], weights: [number, number, number, number], value: number, } | { "kind": "level", rho: number, lambda: number, level: number, fraction: number, second_level_skipped: string | null, } | { "kind": "blend", values: [number, number], fraction: number, value: number, } | { "kind": "sat_box", corners: [[number, number], [number, number], [number, number], [number, number]], sums: [number, number, number, number], area: number, value: number, } | { "kind": "reference", lo: [number, number], hi: [number, number], texels: number, area: number, value: number, } | { "kind": "reference_parallelogram", corners: [[number, number], [number, number], [number, number], [number, number]], cells_clipped: number, cells_whole: number, area: number, value: number, };
 
-export type SkippedWork = { work: string, reason: string, count: number, };
+export type FilterTrace = { method: FilterMethod, steps: Array<FilterStep>, value: number, };
 
-export type TextureScan = { texels: number, check: number, surface: MappedSurface, m_t: TextureSurface, look: Look, 
+export type FootprintAnswer = { hit: boolean, st: [number, number] | null, center: [number, number] | null, dx: [number, number] | null, dy: [number, number] | null, 
 /**
- * The filter inverse scanning averages the footprint with.
+ * `ρ = max(|dx|, |dy|)` and the footprint's area, in texels.
  */
-filter: FilterMethod, };
+size: number | null, area: number | null, traces: Array<FilterTrace>, };
 
-export type ScanStats = { forward: ForwardStats, forward_ms: number, inverse: InverseStats, inverse_ms: number, };
+export type FootprintProbe = { filter: TextureFilter, width: number, height: number, x: number, y: number, };
 
 export type ForwardStats = { texels: number, 
 /**
@@ -2332,78 +2348,6 @@ pixels_covered: number,
  */
 holes: number, };
 
-export type TextureCylinder = { radius: number, height: number, look: Look, image: ImageSource, filter: FilterMethod, };
-
-export type EnvmapProbe = { scene: Envmap, width: number, height: number, x: number, y: number, map_width: number, map_height: number, };
-
-export type EnvmapAnswer = { hit: boolean, point: [number, number, number] | null, 
-/**
- * The (bump-mapped) unit normal, the unit direction towards the eye, and `R`.
- */
-normal: [number, number, number] | null, view: [number, number, number] | null, reflect: [number, number, number] | null, n_dot_v: number | null, 
-/**
- * Where `R` falls in the map's picture, and the pixel's area reflected onto it (the
- * corners of `R ± ΔR_x/2 ± ΔR_y/2`).
- */
-map: [number, number] | null, area: [[number, number], [number, number], [number, number], [number, number]] | null, 
-/**
- * Where the view ray itself falls on the map when the pixel shows the background.
- */
-background: [number, number] | null, };
-
-export type ChainProbe = { chain: TextureChain, width: number, height: number, space: Space, point: [number, number], };
-
-export type Space = "texture" | "surface" | "screen";
-
-export type ChainAnswer = { texture: [number, number] | null, surface: [number, number] | null, screen: [number, number] | null, point: [number, number, number] | null, 
-/**
- * Fractions of the texture, surface and screen pictures.
- */
-marks: [[number, number] | null, [number, number] | null, [number, number] | null], 
-/**
- * The screen pixel's corners carried back to texture space (its footprint).
- */
-footprint: [[number, number], [number, number], [number, number], [number, number]] | null, steps: Array<MappingStep>, };
-
-export type MappingStep = { "kind": "pixel", x: number, y: number, depth: number | null, } | { "kind": "ray", origin: [number, number, number], direction: [number, number, number], } | { "kind": "surface_point", point: [number, number, number], lambda: number, } | { "kind": "miss", reason: string, } | { "kind": "surface_params", u: number, v: number, u_acos: number | null, } | { "kind": "texture_coords", s: number, t: number, inside: boolean, };
-
-export type CylinderProbe = { cylinder: TextureCylinder, width: number, height: number, x: number, y: number, };
-
-export type CylinderAnswer = { hit: boolean, radius: number, height: number, point: [number, number, number] | null, 
-/**
- * `u = atan2(y, x)`, accurate to a rounding everywhere, and the slide's `cos⁻¹(x/r)`.
- */
-u: number | null, u_acos: number | null, v: number | null, s: number | null, t: number | null, 
-/**
- * Back again: `M_T` and the surface point from `(s, t)`, and how far it lands from the
- * point (the round trip's error).
- */
-round_trip: number | null, steps: Array<MappingStep>, };
-
-export type FootprintProbe = { filter: TextureFilter, width: number, height: number, x: number, y: number, };
-
-export type FootprintAnswer = { hit: boolean, st: [number, number] | null, center: [number, number] | null, dx: [number, number] | null, dy: [number, number] | null, 
-/**
- * `ρ = max(|dx|, |dy|)` and the footprint's area, in texels.
- */
-size: number | null, area: number | null, traces: Array<FilterTrace>, };
-
-export type FilterTrace = { method: FilterMethod, steps: Array<FilterStep>, value: number, };
-
-export type FilterStep = { "kind": "footprint", center: [number, number], dx: [number, number], dy: [number, number], size: number, bounding_box: [[number, number], [number, number]], } | { "kind": "nearest", texel: [number, number], value: number, } | { "kind": "bilinear", level: number, x: number, y: number, texels: [[number, number], [number, number], [number, number], [number, number]], values: [number, number, number, number], weights: [number, number, number, number], value: number, } | { "kind": "level", rho: number, lambda: number, level: number, fraction: number, second_level_skipped: string | null, } | { "kind": "blend", values: [number, number], fraction: number, value: number, } | { "kind": "sat_box", corners: [[number, number], [number, number], [number, number], [number, number]], sums: [number, number, number, number], area: number, value: number, } | { "kind": "reference", lo: [number, number], hi: [number, number], texels: number, area: number, value: number, } | { "kind": "reference_parallelogram", corners: [[number, number], [number, number], [number, number], [number, number]], cells_clipped: number, cells_whole: number, area: number, value: number, };
-
-export type BumpMaps = { bump: BumpSpec, };
-
-export type BumpMapStats = { width: number, height: number, 
-/**
- * `[min, max]` of `b` (surface units) and of `b_u`, `b_v` (per unit of texture space).
- */
-b: [number, number], b_u: [number, number], b_v: [number, number], };
-
-export type ImageCheck = { image: ImageSource, };
-
-export type ImageInfo = { width: number, height: number, };
-
 export type HorizonAnswer = { 
 /**
  * Whether the pixel shows the bump-mapped surface (else nothing was compared).
@@ -2425,6 +2369,26 @@ build_ms: number, horizon_ms: number, march_ms: number,
  */
 message: string | null, };
 
+export type ImageCheck = { image: ImageSource, };
+
+export type ImageInfo = { width: number, height: number, };
+
+export type InverseStats = { pixels: number, 
+/**
+ * Rays cast: one per pixel centre, plus the neighbours' rays for the footprints.
+ */
+rays: number, covered: number, filter: FilterStats, };
+
+export type Look = { eye: [number, number, number], look_at: [number, number, number], up: [number, number, number], fov_deg: number, };
+
+export type MappedSurface = { "type": "plane", origin: [number, number, number], edge_u: [number, number, number], edge_v: [number, number, number], } | { "type": "quarter_cylinder", radius: number, height: number, };
+
+export type MappingStep = { "kind": "pixel", x: number, y: number, depth: number | null, } | { "kind": "ray", origin: [number, number, number], direction: [number, number, number], } | { "kind": "surface_point", point: [number, number, number], lambda: number, } | { "kind": "miss", reason: string, } | { "kind": "surface_params", u: number, v: number, u_acos: number | null, } | { "kind": "texture_coords", s: number, t: number, inside: boolean, };
+
+export type ProceduralSlice = { solid: SolidSpec, z: number, extent: number, };
+
+export type ScanStats = { forward: ForwardStats, forward_ms: number, inverse: InverseStats, inverse_ms: number, };
+
 export type ShadowComparison = { points: number, 
 /**
  * Points where one says lit (factor ≥ ½) and the other shadowed.
@@ -2438,3 +2402,39 @@ rmse: number,
  * Points the march finds lit.
  */
 lit: number, };
+
+export type SkippedWork = { work: string, reason: string, count: number, };
+
+export type Skips = Array<SkippedWork>;
+
+export type SolidScene = MappingScene;
+
+export type Space = "texture" | "surface" | "screen";
+
+export type SurfaceDetail = { checks: number, tilt_deg: number, light: LightAngles, };
+
+export type SurfaceStats = { facets: SideStats, texture: SideStats, };
+
+export type TextureChain = { surface: MappedSurface, m_t: TextureSurface, look: Look, image: ImageSource, filter: FilterMethod, };
+
+export type TextureCylinder = { radius: number, height: number, look: Look, image: ImageSource, filter: FilterMethod, };
+
+export type TextureFilter = { tilt_deg: number, size: number, check: number, repeat: number, methods: Array<FilterMethod>, 
+/**
+ * A difference of `1/gain` shows at full colour.
+ */
+gain: number, 
+/**
+ * Whether to draw the exact reference and the differences from it. Off, a frame while a
+ * control is dragged: the filtered pictures alone, unless the reference of this view is
+ * already kept (then everything, as with it on).
+ */
+exact: boolean, };
+
+export type TextureSamples = MappingScene;
+
+export type TextureScan = { texels: number, check: number, surface: MappedSurface, m_t: TextureSurface, look: Look, 
+/**
+ * The filter inverse scanning averages the footprint with.
+ */
+filter: FilterMethod, };
