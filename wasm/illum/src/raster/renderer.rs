@@ -162,6 +162,13 @@ pub(super) fn check_triangles(
     Ok(())
 }
 
+/// Whether a screen triangle with these vertex rows lies wholly above or below the band `rows`
+/// (then it has nothing to draw there). Comparisons, not `min`/`max`: those are calls in wasm.
+fn beside_band(ys: [f64; 3], rows: Rows) -> bool {
+    let (top, bottom) = (rows.begin as f64, rows.end as f64);
+    ys.iter().all(|&y| y < top) || ys.iter().all(|&y| y > bottom)
+}
+
 /// Everything a per-triangle rasterization needs besides the buffers.
 pub(super) struct Target<'a> {
     pub(super) proj: &'a Projection,
@@ -186,8 +193,7 @@ impl Target<'_> {
         // clipping path below would compute. A triangle entirely above or below this band of
         // rows has nothing to draw here.
         if let [Some(a), Some(b), Some(c)] = screen {
-            let (lo, hi) = (a.0.y.min(b.0.y).min(c.0.y), a.0.y.max(b.0.y).max(c.0.y));
-            if hi < self.rows.begin as f64 || lo > self.rows.end as f64 {
+            if beside_band([a.0.y, b.0.y, c.0.y], self.rows) {
                 return;
             }
             let with_depth = |(p, depth): (DVec2, f32), v: &ClipVertex<N>| {
@@ -394,7 +400,6 @@ impl Renderer {
         };
         let mut pixel_shadings = 0u64;
         let mut probe = self.probe.map(|x| (x, None));
-        let (band_top, band_bottom) = (self.rows.begin as f64, self.rows.end as f64);
         for (t, tri) in mesh.triangles.iter().enumerate() {
             let idx = tri.map(|i| i as usize);
             // A band below the first one counts no per-triangle work (the first band does), so a
@@ -402,8 +407,7 @@ impl Renderer {
             // test `fill` would make after it, made first.
             if first == 0 {
                 if let [Some(a), Some(b), Some(c)] = idx.map(|i| screen[i]) {
-                    let (lo, hi) = (a.0.y.min(b.0.y).min(c.0.y), a.0.y.max(b.0.y).max(c.0.y));
-                    if hi < band_top || lo > band_bottom {
+                    if beside_band([a.0.y, b.0.y, c.0.y], self.rows) {
                         continue;
                     }
                 }
