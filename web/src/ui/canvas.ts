@@ -8,12 +8,46 @@ export function putImage(canvas: HTMLCanvasElement, img: Image) {
   if (canvas.width !== img.width) canvas.width = img.width;
   if (canvas.height !== img.height) canvas.height = img.height;
   canvas.getContext('2d')!.putImageData(new ImageData(img.pixels, img.width, img.height), 0, 0);
+  crispWhenMagnified(canvas);
+}
+
+/** The screen's device pixels per CSS pixel, capped where more pixels stop being visible. */
+export function pixelRatio(): number {
+  return Math.min(window.devicePixelRatio || 1, 3);
+}
+
+/** A picture of the core's that the screen shows larger than its pixels (a high-density screen,
+ * a zoomed page) keeps each pixel a sharp square instead of a bilinear blur: the pixels are what
+ * the lecture's algorithms compute. At one image pixel per device pixel or more, the browser's
+ * smooth scaling stays. An inline style only ever turns `pixelated` on, so a stylesheet's own
+ * choice holds otherwise. */
+export function crispWhenMagnified(canvas: HTMLCanvasElement) {
+  const shown = canvas.getBoundingClientRect().width * pixelRatio();
+  const magnified = canvas.width > 0 && shown > canvas.width * 1.02;
+  const want = magnified ? 'pixelated' : '';
+  if (canvas.style.imageRendering !== want) canvas.style.imageRendering = want;
+}
+
+/** A context for a canvas drawn in fixed logical units (`width × height`, the units its drawing
+ * code and pointer mapping use): the backing store gets at least one pixel per device pixel of
+ * the canvas's box, never fewer than the logical size, and the transform maps the logical units
+ * onto it, so lines and text stay sharp at any zoom. The caller draws from the identity of this
+ * transform; `scale` is backing pixels per logical unit. */
+export function logicalCanvas(canvas: HTMLCanvasElement, width: number, height: number) {
+  const shown = canvas.getBoundingClientRect().width || width;
+  const scale = Math.max(1, Math.min(4, (shown * pixelRatio()) / width));
+  const w = Math.round(width * scale), h = Math.round(height * scale);
+  if (canvas.width !== w) canvas.width = w;
+  if (canvas.height !== h) canvas.height = h;
+  const g = canvas.getContext('2d')!;
+  g.setTransform(w / width, 0, 0, h / height, 0, 0);
+  return { g, scale: w / width };
 }
 
 /** Sizes `canvas` to its CSS box at the device pixel ratio and returns a context that draws in
  * CSS pixels, with the box's size. */
 export function hiDpi(canvas: HTMLCanvasElement, fallback = { width: 300, height: 150 }) {
-  const dpr = Math.min(window.devicePixelRatio || 1, 3);
+  const dpr = pixelRatio();
   const width = canvas.clientWidth || fallback.width;
   const height = canvas.clientHeight || fallback.height;
   const w = Math.round(width * dpr), h = Math.round(height * dpr);

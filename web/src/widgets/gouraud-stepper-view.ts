@@ -2,6 +2,7 @@
 // its edge points 4 and 5, the current pixel, and the triangle with its vertices and intensities.
 
 import type { GouraudTrace, GouraudVertex } from '../engine/generated/core';
+import { logicalCanvas } from '../ui/canvas';
 
 /** Canvas pixels per screen pixel. */
 export const CELL = 40;
@@ -38,14 +39,14 @@ const grey = (i: number) => {
 
 /** Draws the grid of `w × h` pixels after step `k` of `steps`. */
 export function drawGrid(canvas: HTMLCanvasElement, w: number, h: number, tri: GouraudVertex[], trace: GouraudTrace | null, steps: Step[], k: number) {
-  const g = canvas.getContext('2d')!;
+  // Drawn in grid units (CELL per pixel) on a backing store as fine as the screen's pixels.
+  const { g } = logicalCanvas(canvas, w * CELL, h * CELL);
   const cur = steps[Math.min(k, steps.length - 1)];
   const done = cur.s < 0;
   // Text and marks keep their on-screen size however large the canvas is shown.
-  const u = canvas.width / (canvas.clientWidth || canvas.width);
-  g.setTransform(1, 0, 0, 1, 0, 0);
+  const u = (w * CELL) / (canvas.clientWidth || w * CELL);
   g.fillStyle = '#1b2030';
-  g.fillRect(0, 0, canvas.width, canvas.height);
+  g.fillRect(0, 0, w * CELL, h * CELL);
   const lines = trace?.scanlines ?? [];
   let j = 0;
   for (const sl of lines) {

@@ -6,7 +6,7 @@
 // vectors; a table lists the numbers, every one of them the core's.
 
 import type { Diagram, DiagramHit, DiagramSlide, RayNode } from '../engine/generated/core';
-import { pointerFraction } from '../ui/canvas';
+import { logicalCanvas, pointerFraction } from '../ui/canvas';
 import { select, slider } from '../ui/controls';
 import { Kit } from '../ui/kit';
 import { LinkState } from '../ui/link-state';
@@ -73,7 +73,8 @@ export const mount: MountFn = (root, ctx) => {
 
   let unproject = (fx: number, fy: number): number[] => [fx, fy];
   function draw(d: Diagram) {
-    const g = canvas.getContext('2d')!;
+    // Drawn in the canvas's logical CW × CH units, on a backing store as fine as the screen.
+    const { g } = logicalCanvas(canvas, CW, CH);
     const [x0, z0, x1, z1] = d.bounds;
     const k = Math.min(CW / (x1 - x0), CH / (z1 - z0));
     const ox = (CW - k * (x1 - x0)) / 2, oz = (CH - k * (z1 - z0)) / 2;
@@ -263,6 +264,11 @@ export const mount: MountFn = (root, ctx) => {
     build();
     await changed(false);
   })();
+
+  // A zoom or a move to another screen changes the canvas's device pixels: draw it again.
+  const resize = new ResizeObserver(() => diagram && draw(diagram));
+  resize.observe(canvas);
+  kit.onDestroy(() => resize.disconnect());
 
   return { state: snapshot, destroy: () => kit.destroy() };
 };
