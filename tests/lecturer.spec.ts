@@ -6,6 +6,7 @@ import { test, expect, atSlide, slides, canvasHash } from './fixtures';
 import { existsSync, readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { pdfPages, writePdf } from './pdf.mjs';
 
 const W = '[data-widget=lambert-sphere]';
 const state = async (page: import('@playwright/test').Page) => JSON.parse((await page.locator(W).getAttribute('data-state')) ?? '{}');
@@ -70,9 +71,8 @@ test('the print view shows every slide with its widgets as pictures, and prints 
   expect(await page.locator('.print-slide canvas').count()).toBe(0);
   const pictures = page.locator('.print-widgets img');
   expect(await pictures.count()).toBeGreaterThan(slides.filter((s) => s.widgets.length).length);
-  const pdf = await page.pdf({ format: 'A4', landscape: true, printBackground: true, preferCSSPageSize: true });
-  const pages = pdf.toString('latin1').match(/\/Type\s*\/Page[^s]/g) ?? [];
-  expect(pages.length).toBe(slides.length);
+  // Printed as `npm run pdf` prints it (tests/pdf.mjs).
+  expect(pdfPages(await writePdf(page))).toBe(slides.length);
 });
 
 const single = fileURLToPath(new URL('../dist-single/index.html', import.meta.url));

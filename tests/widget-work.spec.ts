@@ -106,6 +106,31 @@ test('a widget in a hidden browser tab holds its requests until it is seen again
   expect(problems.list).toEqual([]);
 });
 
+test('a widget scrolled off screen holds its requests until it is scrolled back', async ({ browser }) => {
+  // A short phone screen: the widget sits below the slide's text, out of sight at first.
+  const page = await browser.newPage({ viewport: { width: 360, height: 420 } });
+  await page.goto('./#/10');
+  const root = page.locator(LS);
+  await expect(root).toHaveAttribute('data-visible', 'false');
+  await root.scrollIntoViewIfNeeded();
+  await expect(root).toHaveAttribute('data-visible', 'true');
+  await expect(root).toHaveAttribute('data-ready', 'true');
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await expect(root).toHaveAttribute('data-visible', 'false');
+  const sent = await page.evaluate(() => (window as unknown as Win).illum.engine.stats.sent);
+  await root.locator('input[data-param=ka]').evaluate((el: HTMLInputElement) => {
+    el.value = '0.3';
+    el.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  await expect(root).toHaveAttribute('data-held', 'true');
+  await page.waitForTimeout(800);
+  expect(await page.evaluate(() => (window as unknown as Win).illum.engine.stats.sent)).toBe(sent);
+  await root.scrollIntoViewIfNeeded();
+  await expect.poll(async () => (await state(page, LS)).ka).toBe(0.3);
+  await expect(root).not.toHaveAttribute('data-held', 'true');
+  await page.close();
+});
+
 test('the widget behind a tab is not seen; its tab shows it', async ({ page, problems }) => {
   await page.goto('./#/28');
   const second = page.locator('[data-widget=gouraud-highlight]');
