@@ -132,3 +132,31 @@ test('the built site loads KaTeX and the favicon from itself', async ({ page, pr
   expect(external).toEqual([]);
   expect(problems.list).toEqual([]);
 });
+
+// The Content-Security-Policy of the built page and of the single file: scripts only from the
+// site (or by hash), never inline or eval'd (compiling wasm is allowed), and a walk over widget
+// slides of every part of the lecture breaks none of it.
+test('the Content-Security-Policy allows no inline script and no eval, and nothing breaks it', async ({ page, problems }) => {
+  const scriptSrc = (html: string) => {
+    const policy = /<meta http-equiv="Content-Security-Policy" content="([^"]*)"/.exec(html)?.[1] ?? '';
+    return policy.split(';').map((d) => d.trim()).find((d) => d.startsWith('script-src')) ?? '';
+  };
+  const { readFileSync, existsSync } = await import('node:fs');
+  const files = ['../dist/index.html', '../dist-single/index.html'].map((f) => new URL(f, import.meta.url)).filter((u) => existsSync(u));
+  expect(files.length).toBeGreaterThan(0);
+  for (const f of files) {
+    const src = scriptSrc(readFileSync(f, 'utf8'));
+    expect(src, f.pathname).toContain("'wasm-unsafe-eval'");
+    expect(src, f.pathname).not.toMatch(/'unsafe-inline'|'unsafe-eval'/);
+  }
+  await page.addInitScript(() => {
+    (window as unknown as { violations: string[] }).violations = [];
+    document.addEventListener('securitypolicyviolation', (e) => (window as unknown as { violations: string[] }).violations.push(`${e.violatedDirective} ${e.blockedURI}`));
+  });
+  for (const n of [10, 30, 50, 66, 80, 100, 120]) {
+    await page.goto(`./#/${n}`);
+    await expect(page.locator('[data-widget]').first()).toHaveAttribute('data-ready', 'true');
+  }
+  expect(await page.evaluate(() => (window as unknown as { violations: string[] }).violations)).toEqual([]);
+  expect(problems.list).toEqual([]);
+});

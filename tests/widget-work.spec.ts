@@ -173,3 +173,55 @@ test('the keyboard turns the light and moves the stepper vertices', async ({ pag
   await expect(page.locator('#app')).toHaveAttribute('data-slide', '25');
   expect(problems.list).toEqual([]);
 });
+
+// Everything dragged in a picture has a keyboard way: the picture takes focus, says in its
+// accessible name what the keys do, and its arrow keys change the widget's state, not the slide.
+const KEYED: { slide: number; widget: string; keys: string[] }[] = [
+  { slide: 0, widget: 'illumination-teapot', keys: ['ArrowRight'] },
+  { slide: 17, widget: 'phong-blinn', keys: ['ArrowLeft'] },
+  { slide: 20, widget: 'build-up', keys: ['ArrowUp'] },
+  { slide: 22, widget: 'shading-compare', keys: ['ArrowRight'] },
+  { slide: 28, widget: 'gouraud-highlight', keys: ['ArrowRight'] },
+  { slide: 30, widget: 'phong-normals', keys: ['2', 'ArrowRight'] },
+  { slide: 42, widget: 'ray-diagram', keys: ['e', 'ArrowRight'] },
+  { slide: 65, widget: 'octree-view', keys: ['ArrowRight'] },
+  { slide: 70, widget: 'radiosity-scene', keys: ['ArrowLeft'] },
+  { slide: 80, widget: 'form-factor', keys: ['ArrowDown'] },
+];
+
+test('every dragged picture has arrow keys that do the drag', async ({ page, problems }) => {
+  test.setTimeout(120_000);
+  const moved: Record<string, [unknown, unknown]> = {};
+  for (const c of KEYED) {
+    await page.goto(`./#/${c.slide}`);
+    const root = page.locator(`[data-widget="${c.widget}"]`);
+    await expect(root).toHaveAttribute('data-ready', 'true');
+    if (c.widget === 'gouraud-highlight') await page.locator('[data-tab=gouraud-highlight]').click();
+    const pic = root.locator('canvas[aria-label*="arrow keys"]').first();
+    await expect(pic).toHaveAttribute('tabindex', '0');
+    // The widget's state as the link carries it: a keyed change is a change worth sharing.
+    const linked = () => {
+      const q = new URL(page.url()).hash.split('?')[1];
+      const text = q ? new URLSearchParams(q).get(c.widget) : null;
+      return text ? JSON.parse(text) : null;
+    };
+    // The URL is written at most every 200 ms: let the first frame's report land first.
+    await page.waitForTimeout(400);
+    const before = linked() ?? (await state(page, `[data-widget="${c.widget}"]`));
+    await pic.focus();
+    for (const k of c.keys) await page.keyboard.press(k);
+    await expect.poll(() => JSON.stringify(linked() ?? before), { message: c.widget }).not.toBe(JSON.stringify(before));
+    await page.waitForTimeout(400);
+    await expect(page.locator('#app')).toHaveAttribute('data-slide', String(c.slide));
+    moved[c.widget] = [before, linked()];
+  }
+  // The picked handle moved by the step: normal 2 turned 5° about the screen's normal, the eye
+  // 0.1 to the right, and nothing else of them changed.
+  const [n0, n1] = moved['phong-normals'] as [{ normals: number[][] }, { normals: number[][] }];
+  expect(n1.normals[1][1] - n0.normals[1][1]).toBeCloseTo(5, 6);
+  expect(n1.normals[0]).toEqual(n0.normals[0]);
+  const [e0, e1] = moved['ray-diagram'] as [{ eye: number[] | null }, { eye: number[] }];
+  if (e0.eye) expect(e1.eye[0] - e0.eye[0]).toBeCloseTo(0.1, 6);
+  else expect(e1.eye).toHaveLength(2);
+  expect(problems.list).toEqual([]);
+});

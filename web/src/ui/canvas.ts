@@ -100,3 +100,26 @@ export function onDrag(el: HTMLElement, onDrag: (ev: PointerEvent) => void, onEn
     el.removeEventListener('pointercancel', up);
   };
 }
+
+/** The four arrow keys as steps right and down. */
+const ARROWS: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, -1], ArrowDown: [0, 1] };
+
+/** The keyboard's way to do what a drag does on `els`: each becomes focusable, its accessible
+ * name ends with `keys` (what the arrow keys do), and an arrow key calls `onArrow(dx, dy, big)`
+ * with a step of ±1 right and down (`big` with shift). The key goes no further, so it never turns
+ * the slide. Returns the detacher. */
+export function arrowKeys(els: HTMLElement[], keys: string, onArrow: (dx: number, dy: number, big: boolean) => void): () => void {
+  const down = (ev: KeyboardEvent) => {
+    const step = ARROWS[ev.key];
+    if (!step || ev.altKey || ev.ctrlKey || ev.metaKey) return;
+    ev.preventDefault();
+    ev.stopPropagation();
+    onArrow(step[0], step[1], ev.shiftKey);
+  };
+  for (const el of els) {
+    el.tabIndex = 0;
+    el.setAttribute('aria-label', `${el.getAttribute('aria-label') ?? 'image'}; ${keys}`);
+    el.addEventListener('keydown', down);
+  }
+  return () => els.forEach((el) => el.removeEventListener('keydown', down));
+}

@@ -5,7 +5,8 @@
 // names the pixel.
 
 import type { LightAnswer, MeshKind, PolygonMaterial, PolygonScene } from '../engine/generated/core';
-import { onDrag, pointerFraction } from './canvas';
+import { arrowKeys, onDrag, pointerFraction } from './canvas';
+import { turned } from './spheres';
 import type { Kit } from './kit';
 
 export type Direction = [number, number, number];
@@ -49,7 +50,7 @@ export async function highlightAt(kit: Kit, channel: string, scene: PolygonScene
 }
 
 /** Dragging on any of `els` (images of `scene()` at `side` × `side`) moves the highlight under
- * the pointer: `onLight` gets each light the core answers with (`held`: the pointer is still
+ * the pointer, and their arrow keys turn the light: `onLight` gets each light the core answers with (`held`: the pointer is still
  * down; an answer can land after the release), `onEnd` the release. Returns the detacher. */
 export function dragHighlight(
   kit: Kit,
@@ -76,6 +77,13 @@ export function dragHighlight(
       },
       end,
     ),
+  );
+  // The keyboard turns the same light 5° (15° with shift) per arrow key.
+  offs.push(
+    arrowKeys(els, 'focus and turn the light with the arrow keys (shift: larger steps)', (dx, dy, big) => {
+      onLight(turned(firstLight(scene()), dx, dy, big ? 15 : 5), false);
+      end();
+    }),
   );
   return () => offs.forEach((off) => off());
 }

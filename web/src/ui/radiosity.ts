@@ -6,7 +6,7 @@
 import * as catalog from '../engine/catalog';
 import type { Orbit, RadiosityProblem, RadiosityView, SolveProgress, SolveSummary } from '../engine/generated/core';
 import type { RenderResult } from '../engine/client';
-import { onDrag, pointerLocal } from './canvas';
+import { arrowKeys, onDrag, pointerLocal } from './canvas';
 import type { Kit } from './kit';
 
 export const SCENE = catalog.scene('radiosity-scene');
@@ -53,14 +53,14 @@ export function render(kit: Kit, channel: string, view: RadiosityView, side: num
   return kit.call(kit.ctx.engine.render(channel, SCENE.name, view, side, side, { affinity: AFFINITY }));
 }
 
-/** Dragging on `el` turns the camera's orbit: `onOrbit` gets every new orbit (`held` while the
+/** Dragging on `el`, or its arrow keys, turn the camera's orbit: `onOrbit` gets every new orbit (`held` while the
  * pointer is down), within the ranges the core accepts. Returns the detacher. */
 export function dragOrbit(el: HTMLElement, orbit: () => Orbit, onOrbit: (o: Orbit, held: boolean) => void, onEnd: () => void = () => {}): () => void {
   const yaw = catalog.range(SCENE, 'view.yaw');
   const pitch = catalog.range(SCENE, 'view.pitch');
   let last: { x: number; y: number } | null = null;
   const clamp = (v: number, r: { min: number; max: number }) => Math.min(r.max, Math.max(r.min, v));
-  return onDrag(
+  const drag = onDrag(
     el,
     (ev) => {
       const at = pointerLocal(el, ev);
@@ -79,6 +79,17 @@ export function dragOrbit(el: HTMLElement, orbit: () => Orbit, onOrbit: (o: Orbi
       onEnd();
     },
   );
+  // The keyboard turns the orbit 5° (15° with shift) per arrow key, as a drag to the same side.
+  const keys = arrowKeys([el], 'focus and turn the view with the arrow keys (shift: larger steps)', (dx, dy, big) => {
+    const o = orbit(), d = big ? 15 : 5;
+    const next = { ...o, yaw: clamp(o.yaw - dx * d, yaw), pitch: clamp(o.pitch + dy * d, pitch) };
+    if (next.yaw !== o.yaw || next.pitch !== o.pitch) onOrbit(next, false);
+    onEnd();
+  });
+  return () => {
+    drag();
+    keys();
+  };
 }
 
 /** A small labelled button for a control row (`data-param` names it for tests). */

@@ -5,7 +5,7 @@
 
 import type { Aim, BallStats, LightAnswer } from '../engine/generated/core';
 import type { Image } from '../engine/protocol';
-import { onDrag, pointerLocal, putImage } from './canvas';
+import { arrowKeys, onDrag, pointerLocal, putImage } from './canvas';
 import type { Kit } from './kit';
 
 /** The pointer as a fraction of the canvas's size, from its position in the canvas's own CSS
@@ -79,32 +79,18 @@ export function dragSphereLight(kit: Kit, canvases: HTMLCanvasElement[], side: n
  * shift) about the y axis (left, right) or the x axis (up, down); for the sphere scenes these
  * are the view's vertical and horizontal axes. Returns the detacher. */
 export function keyTurnLight(canvases: HTMLCanvasElement[], light: LightHandle, onEnd: () => void = () => {}): () => void {
-  const keys = (ev: KeyboardEvent) => {
-    if (ev.altKey || ev.ctrlKey || ev.metaKey) return;
-    const l = turned(light.get(), ev.key, ev.shiftKey ? 15 : 5);
-    if (!l) return;
-    ev.preventDefault();
-    ev.stopPropagation();
-    light.set(l);
+  return arrowKeys(canvases, 'focus and turn the light with the arrow keys (shift: larger steps)', (dx, dy, big) => {
+    light.set(turned(light.get(), dx, dy, big ? 15 : 5));
     onEnd();
-  };
-  for (const c of canvases) {
-    c.tabIndex = 0;
-    c.setAttribute('aria-label', `${c.getAttribute('aria-label') ?? 'image'}; focus and turn the light with the arrow keys (shift: larger steps)`);
-    c.addEventListener('keydown', keys);
-  }
-  return () => canvases.forEach((c) => c.removeEventListener('keydown', keys));
+  });
 }
 
-/** `l` turned by `deg` for an arrow key (left/right about the vertical axis, up/down about the
- * horizontal one), normalised; `null` for any other key. */
-function turned([x, y, z]: Direction, key: string, deg: number): Direction | null {
-  const turn: Record<string, [number, number]> = { ArrowLeft: [0, -1], ArrowRight: [0, 1], ArrowUp: [1, 1], ArrowDown: [1, -1] };
-  const t = turn[key];
-  if (!t) return null;
-  const a = (deg * t[1] * Math.PI) / 180;
+/** `l` turned by `deg` for an arrow key's step (right and left about the vertical axis, down
+ * and up about the horizontal one), normalised. */
+export function turned([x, y, z]: Direction, dx: number, dy: number, deg: number): Direction {
+  const a = (deg * (dx !== 0 ? dx : -dy) * Math.PI) / 180;
   const c = Math.cos(a), s = Math.sin(a);
-  const l: Direction = t[0] === 0 ? [x * c + z * s, y, z * c - x * s] : [x, y * c + z * s, z * c - y * s];
+  const l: Direction = dx !== 0 ? [x * c + z * s, y, z * c - x * s] : [x, y * c + z * s, z * c - y * s];
   const n = Math.hypot(...l) || 1;
   return l.map((v) => Number((v / n).toFixed(6))) as Direction;
 }

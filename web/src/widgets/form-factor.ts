@@ -11,7 +11,7 @@ import type { FormFactorAnswer, FormFactorRequest } from '../engine/generated/co
 import { offered, select, slider } from '../ui/controls';
 import { Kit } from '../ui/kit';
 import { startFromLink, type CoreParams, type LinkState } from '../ui/link-state';
-import { onDrag, pointerLocal } from '../ui/canvas';
+import { arrowKeys, onDrag, pointerLocal } from '../ui/canvas';
 import { button } from '../ui/radiosity';
 import type { MountFn } from '../ui/registry';
 import { presetControl, presetOf, withPreset, type Preset } from '../ui/radiosity-presets';
@@ -191,6 +191,15 @@ export const mount: MountFn = (root, ctx) => {
       },
       () => (last = null),
     ),
+  );
+  // The keyboard turns the view 5° (15° with shift) per arrow key, as a drag to the same side.
+  kit.onDestroy(
+    arrowKeys([diagram], 'focus and turn the view with the arrow keys (shift: larger steps)', (dx, dy, big) => {
+      const d = big ? 15 : 5;
+      state.yaw = clamp(state.yaw - dx * d, yaw);
+      state.pitch = clamp(state.pitch + dy * d, pitch);
+      void changed();
+    }),
   );
   const resize = new ResizeObserver(() => draw());
   resize.observe(diagram);

@@ -5,7 +5,7 @@
 
 import * as catalog from '../engine/catalog';
 import type { OctreeView, OctreeViewRequest } from '../engine/generated/core';
-import { onDrag, pointerLocal } from '../ui/canvas';
+import { arrowKeys, onDrag, pointerLocal } from '../ui/canvas';
 import { offered, slider, toggle } from '../ui/controls';
 import { Kit } from '../ui/kit';
 import { startFromLink, type CoreParams, type LinkState } from '../ui/link-state';
@@ -175,6 +175,16 @@ export const mount: MountFn = (root, ctx) => {
         kit.report(copy());
       },
     ),
+  );
+  // The keyboard turns the view 0.1 rad (0.3 with shift) per arrow key, as a drag to the same side.
+  kit.onDestroy(
+    arrowKeys([canvas], 'focus and turn the view with the arrow keys (shift: larger steps)', (dx, dy, big) => {
+      const d = big ? 0.3 : 0.1;
+      state.yaw = Math.max(-Math.PI, Math.min(Math.PI, state.yaw + dx * d));
+      state.pitch = Math.max(-1.5, Math.min(1.5, state.pitch + dy * d));
+      draw();
+      kit.report(copy());
+    }),
   );
   const resize = new ResizeObserver(() => draw());
   resize.observe(canvas);

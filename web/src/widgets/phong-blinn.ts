@@ -6,7 +6,7 @@
 
 import * as catalog from '../engine/catalog';
 import type { BlinnExponent, PhongBlinn, PhongBlinnStats, VectorStats } from '../engine/generated/core';
-import { onDrag, putImage } from '../ui/canvas';
+import { arrowKeys, onDrag, putImage } from '../ui/canvas';
 import { logSlider, offered, select, slider } from '../ui/controls';
 import { putFigure } from '../ui/figure';
 import { Kit } from '../ui/kit';
@@ -94,6 +94,17 @@ export const mount: MountFn = (root, ctx) => {
     );
   }
 
+  // The keyboard moves the probed point a pixel (8 with shift) per arrow key.
+  const probes = ['phong', 'blinn'].map((role) => kit.q<HTMLCanvasElement>(role));
+  kit.onDestroy(
+    arrowKeys(probes, 'focus and move the probed point with the arrow keys (shift: larger steps)', (dx, dy, big) => {
+      const d = big ? 8 : 1;
+      const at = (v: number) => Math.min(SIDE - 0.5, Math.max(0.5, v));
+      state.probe = [at(state.probe[0] + dx * d), at(state.probe[1] + dy * d)];
+      kit.report(structuredClone(state));
+      void probe();
+    }),
+  );
   for (const role of ['phong', 'blinn']) {
     const c = kit.q<HTMLCanvasElement>(role);
     kit.onDestroy(

@@ -6,7 +6,7 @@
 
 import * as catalog from '../engine/catalog';
 import type { NormalScanline, NormalsRequest } from '../engine/generated/core';
-import { onDrag, pointerLocal } from '../ui/canvas';
+import { arrowKeys, onDrag, pointerLocal } from '../ui/canvas';
 import { offered, slider } from '../ui/controls';
 import { Kit } from '../ui/kit';
 import { startFromLink, type CoreParams, type LinkState } from '../ui/link-state';
@@ -192,6 +192,21 @@ export const mount: MountFn = (root, ctx) => {
       },
       () => (dragging = null),
     ),
+  );
+  // The keyboard's way to drag a normal's tip: 1, 2 or 3 picks the normal, ←/→ turn it about
+  // the screen's normal by 5° (15° with shift), ↑/↓ tilt it by 1° (5°).
+  let picked = 0;
+  screen.addEventListener('keydown', (ev) => {
+    if (ev.key >= '1' && ev.key <= '3' && !ev.altKey && !ev.ctrlKey && !ev.metaKey) picked = Number(ev.key) - 1;
+  });
+  kit.onDestroy(
+    arrowKeys([screen], 'focus, pick a normal with 1, 2 or 3, then turn it with the arrow keys ← and → and tilt it with ↑ and ↓ (shift: larger steps)', (dx, dy, big) => {
+      const [tilt, az] = state.normals[picked];
+      const t = Math.min(MAX_TILT, Math.max(0, tilt - dy * (big ? 5 : 1)));
+      state.normals[picked] = [t, ((az + dx * (big ? 15 : 5) + 540) % 360) - 180];
+      tiltSliders[picked]?.set(t);
+      void changed();
+    }),
   );
   side.addEventListener('pointermove', (ev) => {
     const r = rows.find((s) => s.row === state.row);

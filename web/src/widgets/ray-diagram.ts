@@ -59,7 +59,7 @@ export const mount: MountFn = (root, ctx) => {
     root,
     ctx,
     `<div class="rd">
-      <canvas class="rd-canvas" width="${CW}" height="${CH}" data-role="image" tabindex="0" aria-label="side view of the ray diagram: drag the eye (white), the aim point (orange ring) or the light (yellow); arrow keys move the light"></canvas>
+      <canvas class="rd-canvas" width="${CW}" height="${CH}" data-role="image" tabindex="0" aria-label="side view of the ray diagram: drag the eye (white), the aim point (orange ring) or the light (yellow); or press E, A or L to pick one and move it with the arrow keys"></canvas>
       <div data-role="chrome"></div>
       <div class="widget-controls" data-role="controls"></div>
       <table class="rad-numbers" data-role="numbers"></table>
@@ -243,15 +243,29 @@ export const mount: MountFn = (root, ctx) => {
   const end = () => (dragging = null);
   canvas.addEventListener('pointerup', end);
   canvas.addEventListener('pointercancel', end);
+  // The keyboard's way to drag: E, A or L picks the eye, the aim point or the light (the light
+  // at first), and the arrow keys move it by 0.1 (0.5 with shift).
+  type Handle = 'eye' | 'aim' | 'light';
+  let keyed: Handle = 'light';
+  const picks: Record<string, Handle> = { e: 'eye', a: 'aim', l: 'light' };
   canvas.addEventListener('keydown', (ev) => {
+    if (ev.altKey || ev.ctrlKey || ev.metaKey) return;
+    const pick = picks[ev.key.toLowerCase()];
+    if (pick) {
+      keyed = pick;
+      ev.stopPropagation();
+      return;
+    }
     const m: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
     const d = m[ev.key];
-    if (!d || !diagram || ev.altKey || ev.ctrlKey || ev.metaKey) return;
+    if (!d || !diagram) return;
     ev.preventDefault();
     ev.stopPropagation();
     const step = ev.shiftKey ? 0.5 : 0.1;
-    const l = diagram.light;
-    state = { ...state, eye: diagram.eye, aim: diagram.aim, light: [Number((l[0] + d[0] * step).toFixed(3)), Number((l[1] + d[1] * step).toFixed(3))] };
+    const p = diagram[keyed];
+    const clamp = (v: number) => Math.max(-10, Math.min(10, v));
+    const moved: [number, number] = [Number(clamp(p[0] + d[0] * step).toFixed(3)), Number(clamp(p[1] + d[1] * step).toFixed(3))];
+    state = { ...state, eye: diagram.eye, aim: diagram.aim, light: diagram.light, [keyed]: moved };
     void changed();
   });
 
