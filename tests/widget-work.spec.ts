@@ -176,7 +176,7 @@ test('the keyboard turns the light and moves the stepper vertices', async ({ pag
 
 // Everything dragged in a picture has a keyboard way: the picture takes focus, says in its
 // accessible name what the keys do, and its arrow keys change the widget's state, not the slide.
-const KEYED: { slide: number; widget: string; keys: string[] }[] = [
+const KEYED: { slide: number; widget: string; keys: string[]; attr?: string }[] = [
   { slide: 0, widget: 'illumination-teapot', keys: ['ArrowRight'] },
   { slide: 17, widget: 'phong-blinn', keys: ['ArrowLeft'] },
   { slide: 20, widget: 'build-up', keys: ['ArrowUp'] },
@@ -186,7 +186,11 @@ const KEYED: { slide: number; widget: string; keys: string[] }[] = [
   { slide: 42, widget: 'ray-diagram', keys: ['e', 'ArrowRight'] },
   { slide: 65, widget: 'octree-view', keys: ['ArrowRight'] },
   { slide: 70, widget: 'radiosity-scene', keys: ['ArrowLeft'] },
+  { slide: 78, widget: 'radiosity-matrix', keys: ['ArrowRight', 'ArrowDown'] },
   { slide: 80, widget: 'form-factor', keys: ['ArrowDown'] },
+  { slide: 85, widget: 'hemicube', keys: ['ArrowUp', 'ArrowUp', 'ArrowUp', 'ArrowUp'] },
+  // A probe, not state: the answer the core gave for the probed point changes.
+  { slide: 120, widget: 'bump-representation', keys: ['Shift+ArrowRight'], attr: 'data-probe' },
 ];
 
 test('every dragged picture has arrow keys that do the drag', async ({ page, problems }) => {
@@ -207,6 +211,15 @@ test('every dragged picture has arrow keys that do the drag', async ({ page, pro
     };
     // The URL is written at most every 200 ms: let the first frame's report land first.
     await page.waitForTimeout(400);
+    if (c.attr) {
+      await pic.focus();
+      await page.keyboard.press(c.keys[0]);
+      const first = await expect.poll(() => root.getAttribute(c.attr!)).not.toBeNull().then(() => root.getAttribute(c.attr!));
+      // A texel is wider than one step: three steps reach the next.
+      for (let k = 0; k < 3; k++) await page.keyboard.press(c.keys[0]);
+      await expect.poll(() => root.getAttribute(c.attr!), { message: c.widget }).not.toBe(first);
+      continue;
+    }
     const before = linked() ?? (await state(page, `[data-widget="${c.widget}"]`));
     await pic.focus();
     for (const k of c.keys) await page.keyboard.press(k);

@@ -6,7 +6,7 @@
 
 import * as catalog from '../engine/catalog';
 import type { BumpRepresentation, Curve, RepresentationAnswer, RepresentationStats } from '../engine/generated/core';
-import { pointerLocal, putImage } from '../ui/canvas';
+import { arrowKeys, pointerLocal, putImage } from '../ui/canvas';
 import { offered, select, slider } from '../ui/controls';
 import { Kit } from '../ui/kit';
 import { Plot } from '../ui/plot';
@@ -156,6 +156,15 @@ export const mount: MountFn = (root, ctx) => {
       void probeAt(p.x * scale, p.y * scale);
     });
   }
+  // The keyboard's way to click: the arrow keys move the probed point a pixel (8 with shift).
+  kit.onDestroy(
+    arrowKeys(maps, 'focus and move the probed point with the arrow keys (shift: larger steps)', (dx, dy, big) => {
+      const [x, y] = probe ?? [SIDE / 2, SIDE / 2];
+      const d = big ? 8 : 1;
+      const at = (v: number) => Math.min(SIDE - 0.5, Math.max(0.5, v));
+      void probeAt(at(x + dx * d), at(y + dy * d));
+    }),
+  );
 
   void (async () => {
     const restored = await kit.restore<BumpRepresentation>('bump-representation');

@@ -6,7 +6,7 @@
 
 import * as catalog from '../engine/catalog';
 import type { HemicubeRequest, HemicubeStatsView, PickAnswer } from '../engine/generated/core';
-import { pointerFraction, putImage } from '../ui/canvas';
+import { arrowKeys, pointerFraction, putImage } from '../ui/canvas';
 import { offered, select, slider } from '../ui/controls';
 import { Kit } from '../ui/kit';
 import { startFromLink, type CoreParams, type LinkState } from '../ui/link-state';
@@ -87,6 +87,17 @@ export const mount: MountFn = (root, ctx) => {
     at = [fx, fy];
     void pickAt(fx, fy);
   });
+  // The keyboard's way to click: the arrow keys move the picked point by 1/32 of the picture
+  // (1/8 with shift) and pick the patch under it.
+  kit.onDestroy(
+    arrowKeys([scene], 'focus and move the picked point with the arrow keys (shift: larger steps)', (dx, dy, big) => {
+      const [fx, fy] = at ?? FLOOR;
+      const d = big ? 1 / 8 : 1 / 32;
+      const clamp = (v: number) => Math.min(0.999, Math.max(0.001, v));
+      at = [clamp(fx + dx * d), clamp(fy + dy * d)];
+      void pickAt(...at);
+    }),
+  );
 
   function build() {
     const box = kit.q('controls');

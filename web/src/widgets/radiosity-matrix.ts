@@ -6,7 +6,7 @@
 
 import * as catalog from '../engine/catalog';
 import type { MatrixRequest, MatrixStats, RadiosityScene } from '../engine/generated/core';
-import { pointerFraction, putImage } from '../ui/canvas';
+import { arrowKeys, pointerFraction, putImage } from '../ui/canvas';
 import { select, slider } from '../ui/controls';
 import { Kit } from '../ui/kit';
 import { startFromLink, type CoreParams, type LinkState } from '../ui/link-state';
@@ -101,6 +101,16 @@ export const mount: MountFn = (root, ctx) => {
     state.column = Math.min(n - 1, Math.max(0, Math.floor(fx * n)));
     void frame();
   });
+  // The keyboard's way to click: the arrow keys move the picked cell (4 cells with shift).
+  kit.onDestroy(
+    arrowKeys([matrix], 'focus and move the picked cell with the arrow keys (shift: larger steps)', (dx, dy, big) => {
+      if (!n) return;
+      const d = big ? 4 : 1;
+      state.row = Math.min(n - 1, Math.max(0, state.row + dy * d));
+      state.column = Math.min(n - 1, Math.max(0, state.column + dx * d));
+      void frame();
+    }),
+  );
 
   function build() {
     const box = kit.q('controls');
