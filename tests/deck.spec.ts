@@ -160,3 +160,30 @@ test('the Content-Security-Policy allows no inline script and no eval, and nothi
   expect(await page.evaluate(() => (window as unknown as { violations: string[] }).violations)).toEqual([]);
   expect(problems.list).toEqual([]);
 });
+
+// A link's field that a widget does not have is named in the widget's message and dropped, on
+// every widget kind; the widget's own state, sent back in a link, has no such field.
+test('every widget names an unknown field of its link and drops it', async ({ page, problems }) => {
+  test.setTimeout(240_000);
+  const seen = new Set<string>();
+  const wrong: string[] = [];
+  for (const s of slides) {
+    for (const id of s.widgets) {
+      if (seen.has(id)) continue;
+      seen.add(id);
+      await page.goto(`./#/${s.n}`);
+      const first = page.locator(`[data-widget="${id}"]`);
+      await expect(first).toHaveAttribute('data-ready', 'true');
+      const own = JSON.parse((await first.getAttribute('data-state')) ?? '{}');
+      await page.goto(`./#/${s.n}?${id}=${encodeURIComponent(JSON.stringify({ ...own, zzz_unknown: 1 }))}`);
+      const root = page.locator(`[data-widget="${id}"]`);
+      await expect(root).toHaveAttribute('data-ready', 'true');
+      const text = (await root.textContent()) ?? '';
+      if (!/'zzz_unknown' is not a field/.test(text) && !/zzz_unknown[^.]*unknown|unknown[^.]*zzz_unknown/.test(text)) wrong.push(`${s.n} ${id}: not named`);
+      if (/are not fields/.test(text)) wrong.push(`${s.n} ${id}: its own fields called unknown: ${text.slice(0, 160)}`);
+      expect(await root.getAttribute('data-state')).not.toContain('zzz_unknown');
+    }
+  }
+  expect(wrong).toEqual([]);
+  expect(problems.list).toEqual([]);
+});

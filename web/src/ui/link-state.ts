@@ -33,8 +33,20 @@ export function withDefaultAt(problem: string, values: unknown): string {
 }
 
 export class LinkState {
-  readonly problems: string[] = [];
+  private readonly found: string[] = [];
   private readonly fields: Record<string, unknown>;
+  /** The fields some reader asked for: the rest are not the widget's. */
+  private readonly asked = new Set<string>();
+
+  /** What was wrong, once every field has been read: each rejected field with the default it
+   * keeps, and the fields no reader asked for, named and dropped. */
+  get problems(): string[] {
+    const unknown = Object.keys(this.fields).filter((k) => !this.asked.has(k));
+    if (unknown.length === 0) return this.found;
+    const names = unknown.slice(0, 5).map((k) => `'${k.length > 40 ? k.slice(0, 40) + '…' : k}'`);
+    const more = unknown.length > 5 ? ` and ${unknown.length - 5} more` : '';
+    return [...this.found, `${names.join(', ')}${more} ${unknown.length === 1 ? 'is not a field' : 'are not fields'} of this widget; dropped`];
+  }
 
   /** `defaults` are named in the problems (the value each rejected field keeps). */
   constructor(
@@ -43,21 +55,33 @@ export class LinkState {
   ) {
     this.fields = {};
     if (raw === undefined) return;
-    if (typeof raw !== 'object' || raw === null || Array.isArray(raw)) this.problems.push('state is not an object');
+    if (typeof raw !== 'object' || raw === null || Array.isArray(raw)) this.found.push('state is not an object');
     else this.fields = raw as Record<string, unknown>;
   }
 
   /** Hands the field to `set` when it is present and passes `ok`; otherwise records
    * "`key` must be `rule`". An absent field is no problem. */
   read<T>(key: string, ok: (v: unknown) => v is T, set: (v: T) => void, rule: string) {
+    this.asked.add(key);
     if (!Object.hasOwn(this.fields, key)) return;
     const v = this.fields[key];
     if (ok(v)) set(v);
-    else this.problems.push(withDefault(`${key} must be ${rule}`, this.defaults[key]));
+    else this.found.push(withDefault(`${key} must be ${rule}`, this.defaults[key]));
+  }
+
+  /** Marks fields that another checker reads (the core, for the parameters it names itself). */
+  checkedElsewhere(keys: Iterable<string>) {
+    for (const k of keys) this.asked.add(k);
+  }
+
+  /** Records a problem that a reader found by its own rule (a field fine alone, wrong with another). */
+  note(problem: string) {
+    this.found.push(problem);
   }
 
   /** Hands a present field to `set` unchecked: the core checks it (see `restoreLink`). */
   raw(key: string, set: (v: unknown) => void) {
+    this.asked.add(key);
     if (Object.hasOwn(this.fields, key)) set(this.fields[key]);
   }
 

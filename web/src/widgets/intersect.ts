@@ -74,6 +74,8 @@ async function restore(ctx: WidgetContext, cfg: Config, start: Params): Promise<
   const fields = raw && typeof raw === 'object' && !Array.isArray(raw) ? (raw as Params) : {};
   const mine = split(cfg, fields);
   const base = split(cfg, start);
+  // The scene's checker names any field it does not know; the own fields are checked below.
+  link.checkedElsewhere(Object.keys(fields).filter((k) => !(k === STEP && STEP in base.own)));
   const scene = await ctx.engine.sanitize<Params>(cfg.scene, { ...base.core, ...mine.core });
   const state: Params = { ...scene.value, ...base.own };
   const problems = scene.problems.map((p) => withDefaultAt(p, scene.value));

@@ -69,7 +69,7 @@ function read(link: LinkState, s: State) {
     link.raw(k, (v) => ((s as unknown as Record<string, unknown>)[k] = v));
   }
   if (s.solver === 'direct' && s.subdivide > DIRECT_MAX) {
-    link.problems.push(`subdivide must be at most ${DIRECT_MAX} for the direct solver (kept ${DIRECT_MAX})`);
+    link.note(`subdivide must be at most ${DIRECT_MAX} for the direct solver (kept ${DIRECT_MAX})`);
     s.subdivide = DIRECT_MAX;
   }
 }
