@@ -173,27 +173,87 @@ pub fn from_rgb_tone<T: AsRef<[f32; 3]>>(
 /// the pixels in one pass.
 pub fn from_rgb<T: AsRef<[f32; 3]>>(width: u32, height: u32, values: &[T]) -> RgbaImage {
     let mut img = RgbaImage::new(width, height);
-    for (px, v) in img.pixels.chunks_exact_mut(4).zip(values) {
-        let v = v.as_ref();
-        // Most of a frame is often background, black, and the image starts zeroed: only its
-        // alpha is written there (three comparisons instead of three conversions).
-        if v[0] != 0.0 || v[1] != 0.0 || v[2] != 0.0 {
-            px[0] = to_byte(v[0]);
-            px[1] = to_byte(v[1]);
-            px[2] = to_byte(v[2]);
+    let n = values.len().min(img.pixels.len() / 4);
+    let mut pixels = img.pixels[..n * 4].chunks_exact_mut(16);
+    let mut groups = values[..n].chunks_exact(4);
+    for (px, v) in (&mut pixels).zip(&mut groups) {
+        // Most of a frame is often background, black (+0.0 in every channel): four such pixels
+        // are found by one test of their bits and written as one store.
+        let bits = v.iter().fold(0u32, |a, t| {
+            let t = t.as_ref();
+            a | t[0].to_bits() | t[1].to_bits() | t[2].to_bits()
+        });
+        if bits == 0 {
+            px.copy_from_slice(&[0, 0, 0, 255, 0, 0, 0, 255, 0, 0, 0, 255, 0, 0, 0, 255]);
+        } else {
+            for (p, t) in px.chunks_exact_mut(4).zip(v) {
+                p.copy_from_slice(&rgba(t.as_ref()));
+            }
         }
-        px[3] = 255;
     }
-    let done = values.len().min(img.pixels.len() / 4);
-    for px in img.pixels[done * 4..].chunks_exact_mut(4) {
+    for (p, t) in pixels
+        .into_remainder()
+        .chunks_exact_mut(4)
+        .zip(groups.remainder())
+    {
+        p.copy_from_slice(&rgba(t.as_ref()));
+    }
+    for px in img.pixels[n * 4..].chunks_exact_mut(4) {
         px[3] = 255;
     }
     img
 }
 
+/// One opaque pixel of a clamped RGB value.
+#[inline]
+fn rgba(v: &[f32; 3]) -> [u8; 4] {
+    [to_byte(v[0]), to_byte(v[1]), to_byte(v[2]), 255]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn conversion_matches_a_pixel_by_pixel_one_for_any_mix_of_background() {
+        // Runs of black (+0.0) of every length and phase against the groups of four, with -0.0,
+        // NaN, negative, above-1 and ordinary values between them, and a remainder.
+        let odd = [-0.0, f32::NAN, -0.3, 1.7, 0.25, 0.999, 1e-9];
+        let mut values = Vec::new();
+        let mut r = 12345u32;
+        for k in 0..203 {
+            r = r.wrapping_mul(1664525).wrapping_add(1013904223);
+            let v = if r >> 29 < 5 {
+                [0.0; 3]
+            } else {
+                [
+                    odd[k % odd.len()],
+                    (r >> 8) as f32 / 16777216.0,
+                    odd[(k + 3) % odd.len()],
+                ]
+            };
+            values.push(glam::Vec3::from(v));
+        }
+        let by_hand = |c: f32| -> u8 {
+            if c.is_nan() {
+                0
+            } else {
+                (c.clamp(0.0, 1.0) * 255.0 + 0.5).floor() as u8
+            }
+        };
+        for len in [0, 1, 3, 4, 5, 8, 101, 203] {
+            let img = from_rgb(210, 1, &values[..len]);
+            for (i, px) in img.pixels.chunks_exact(4).enumerate() {
+                let want = values
+                    .get(i)
+                    .filter(|_| i < len)
+                    .map_or([0, 0, 0, 255], |v| {
+                        [by_hand(v[0]), by_hand(v[1]), by_hand(v[2]), 255]
+                    });
+                assert_eq!(px, want, "pixel {i} of {len}");
+            }
+        }
+    }
 
     #[test]
     fn tone_mapping_counts_the_clipped_pixels() {

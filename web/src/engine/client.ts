@@ -223,7 +223,7 @@ export class Engine {
     options.onProgress?.(0, bands.length);
     const replies = await Promise.all(
       bands.map((rows) =>
-        this.submit(channel, generation, { kind: 'render', scene, params, width, height, rows: bands.length > 1 ? rows : undefined }, options.affinity).then((r) => {
+        this.submit(channel, generation, { kind: 'render', scene, params, width, height, rows: bands.length > 1 ? rows : undefined, whole: bands.length > 1 && rows === bands[0] }, options.affinity).then((r) => {
           options.onProgress?.(++done, bands.length);
           return r as RenderReply;
         }),
@@ -238,10 +238,12 @@ export class Engine {
       this.rowWork.set(key, { work: learnRows(height, prior, times), total: bandMs.reduce((a, b) => a + b, 0) });
       if (this.rowWork.size > 64) this.rowWork.delete(this.rowWork.keys().next().value!);
     }
+    // The first band's images come at the whole frame's size (`whole`); the others go into them.
     const images = replies[0].images.map((first, i) => {
       if (replies.length === 1) return first;
-      const pixels = new Uint8ClampedArray(width * height * 4);
-      replies.forEach((r, k) => pixels.set(r.images[i].pixels, bands[k][0] * width * 4));
+      const whole = first.pixels.length === width * height * 4;
+      const pixels = whole ? first.pixels : new Uint8ClampedArray(width * height * 4);
+      replies.forEach((r, k) => (k > 0 || !whole) && pixels.set(r.images[i].pixels, bands[k][0] * width * 4));
       return { width, height, pixels };
     });
     return {

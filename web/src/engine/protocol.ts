@@ -9,7 +9,9 @@ export type { Curve } from './generated/core';
 export type Band = [number, number];
 
 export type Request =
-  | { kind: 'render'; scene: string; params: unknown; width: number; height: number; rows?: Band }
+  /** `whole`: the band's images come back at the whole frame's size, the band's rows in place,
+   * so that the client copies only the other bands into them. */
+  | { kind: 'render'; scene: string; params: unknown; width: number; height: number; rows?: Band; whole?: boolean }
   /** Runs an algorithm with its step trace recorded (gouraud, phong-normals, …). */
   | { kind: 'trace'; name: string; params: unknown }
   /** One step of an error-against-run-time experiment (the reference, then one setting). */

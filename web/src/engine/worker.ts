@@ -32,8 +32,16 @@ function handle(msg: RequestMessage): { reply: Reply; transfer: Transferable[] }
       const images: Image[] = [];
       for (let i = 0; i < frame.image_count(); i++) {
         const bytes = frame.take_pixels(i);
+        const [w, h] = [frame.width(i), frame.height(i)];
+        if (r.whole && r.rows && h === r.rows[1] - r.rows[0]) {
+          // The frame's buffer made here, in parallel with the other bands, not on the page.
+          const pixels = new Uint8ClampedArray(w * r.height * 4);
+          pixels.set(bytes, r.rows[0] * w * 4);
+          images.push({ width: w, height: r.height, pixels });
+          continue;
+        }
         const pixels = new Uint8ClampedArray(bytes.buffer as ArrayBuffer, bytes.byteOffset, bytes.byteLength);
-        images.push({ width: frame.width(i), height: frame.height(i), pixels });
+        images.push({ width: w, height: h, pixels });
       }
       const stats = JSON.parse(frame.stats_json()) as Record<string, unknown>;
       frame.free();

@@ -15,6 +15,7 @@ pub mod clip;
 pub mod colours;
 pub mod gouraud;
 pub mod phong;
+mod phong4;
 pub mod profile;
 pub mod renderer;
 pub mod scanline;

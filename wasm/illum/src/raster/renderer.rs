@@ -3,6 +3,7 @@
 
 use super::camera::{Camera, Projection};
 use super::clip::{clip_near, ClipVertex};
+use super::phong4::Phong4;
 use super::scanline::{for_each_span_in_rows, Span};
 use crate::error::Error;
 use crate::geometry::{face_normal, Mesh};
@@ -170,6 +171,75 @@ fn beside_band(ys: [f64; 3], rows: Rows) -> bool {
 }
 
 /// Everything a per-triangle rasterization needs besides the buffers.
+/// How a pixel's intensity comes from its column and interpolated attributes: any closure
+/// `(x, attributes) → intensity`, or a shader that also does four pixels at a time.
+pub(super) trait Shade<const N: usize> {
+    /// Whether [`Shade::four`] should be given the pixels of a span four at a time.
+    const FOUR: bool = false;
+    fn one(&mut self, x: u32, a: &[f32; N]) -> Vec3;
+    /// Four pixels at once; the same as four calls of [`Shade::one`].
+    fn four(&mut self, x: [u32; 4], a: &[[f32; N]; 4]) -> [Vec3; 4] {
+        [0, 1, 2, 3].map(|k| self.one(x[k], &a[k]))
+    }
+}
+
+impl<const N: usize, F: FnMut(u32, &[f32; N]) -> Vec3> Shade<N> for F {
+    #[inline]
+    fn one(&mut self, x: u32, a: &[f32; N]) -> Vec3 {
+        self(x, a)
+    }
+}
+
+/// Phong shading's pixels (attributes: depth, position, normal) of one triangle, four at a time
+/// where [`Phong4`] covers the model, otherwise one at a time by the scalar model.
+struct PhongPixels<'a> {
+    fast: &'a Phong4,
+    lighting: &'a Lighting<Vec3>,
+    material: &'a Coefficients<Vec3>,
+    eye: Vec3,
+    face: Vec3,
+    count: &'a mut u64,
+}
+
+impl Shade<7> for PhongPixels<'_> {
+    const FOUR: bool = true;
+
+    #[inline]
+    fn one(&mut self, _: u32, a: &[f32; 7]) -> Vec3 {
+        *self.count += 1;
+        let n = Vec3::new(a[4], a[5], a[6]);
+        // Opposite vertex normals can cancel; the model then uses the face.
+        let n = if n.length_squared() > 1e-12 {
+            n
+        } else {
+            self.face
+        };
+        self.lighting
+            .shade(self.material, Vec3::new(a[1], a[2], a[3]), n, self.eye)
+    }
+
+    #[inline]
+    fn four(&mut self, _: [u32; 4], a: &[[f32; 7]; 4]) -> [Vec3; 4] {
+        *self.count += 4;
+        let p = a.map(|a| Vec3::new(a[1], a[2], a[3]));
+        let n = a.map(|a| Vec3::new(a[4], a[5], a[6]));
+        self.fast.shade(p, n, self.face)
+    }
+}
+
+#[cfg(test)]
+thread_local! {
+    /// Test switch: Phong's pixels one at a time only (the reference for the four-pixel path).
+    static SCALAR_ONLY: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+}
+
+fn scalar_only() -> bool {
+    #[cfg(test)]
+    return SCALAR_ONLY.with(|c| c.get());
+    #[cfg(not(test))]
+    false
+}
+
 pub(super) struct Target<'a> {
     pub(super) proj: &'a Projection,
     pub(super) rows: Rows,
@@ -185,7 +255,7 @@ impl Target<'_> {
         &mut self,
         tri: [ClipVertex<N>; 3],
         screen: [Option<(DVec2, f32)>; 3],
-        shade: &mut impl FnMut(u32, &[f32; N]) -> Vec3,
+        shade: &mut impl Shade<N>,
     ) {
         let first = self.rows.is_first() as u64;
         // The common case: the triangle lies in front of the near plane, so its vertices'
@@ -231,10 +301,10 @@ impl Target<'_> {
         }
     }
 
-    pub(super) fn fill_screen<const N: usize>(
+    pub(super) fn fill_screen<const N: usize, S: Shade<N>>(
         &mut self,
         tri: [(DVec2, [f32; N]); 3],
-        shade: &mut impl FnMut(u32, &[f32; N]) -> Vec3,
+        shade: &mut S,
     ) {
         let points = tri.map(|t| t.0);
         let attrs = tri.map(|t| t.1);
@@ -267,18 +337,37 @@ impl Target<'_> {
                 a[k] = a4[k] + d[k] * offset;
             }
             let row = (s.row - band.begin) as usize * width;
+            // With a four-pixel shader, the pixels that pass the depth test wait in fours (the
+            // span's pixels are distinct, so the order of their writes does not matter).
+            let mut held = 0;
+            let (mut hx, mut ha) = ([0u32; 4], [[0f32; N]; 4]);
             for x in s.x_begin as usize..s.x_end as usize {
                 stats.fragments += 1;
                 let idx = row + x;
                 if a[0] > depth[idx] {
                     depth[idx] = a[0];
-                    intensity[idx] = shade(x as u32, &a);
+                    if S::FOUR {
+                        (hx[held], ha[held]) = (x as u32, a);
+                        held += 1;
+                        if held == 4 {
+                            let out = shade.four(hx, &ha);
+                            for k in 0..4 {
+                                intensity[row + hx[k] as usize] = out[k];
+                            }
+                            held = 0;
+                        }
+                    } else {
+                        intensity[idx] = shade.one(x as u32, &a);
+                    }
                 } else {
                     stats.depth_rejected += 1;
                 }
                 for k in 0..N {
                     a[k] += d[k];
                 }
+            }
+            for k in 0..held {
+                intensity[row + hx[k] as usize] = shade.one(hx[k], &ha[k]);
             }
         });
     }
@@ -399,6 +488,10 @@ impl Renderer {
             stats: &mut stats,
         };
         let mut pixel_shadings = 0u64;
+        // Phong's pixels four at a time where that form covers the model.
+        let phong4 = (shading == Shading::Phong && !scalar_only())
+            .then(|| Phong4::new(lighting, material, eye))
+            .flatten();
         let mut probe = self.probe.map(|x| (x, None));
         for (t, tri) in mesh.triangles.iter().enumerate() {
             let idx = tri.map(|i| i as usize);
@@ -465,17 +558,33 @@ impl Renderer {
                             attr: [0.0, p.x, p.y, p.z, n.x, n.y, n.z],
                         }
                     });
-                    target.fill(v, idx.map(|i| screen[i]), &mut |_, a: &[f32; 7]| {
-                        pixel_shadings += 1;
-                        let n = Vec3::new(a[4], a[5], a[6]);
-                        // Opposite vertex normals can cancel; the model then uses the face.
-                        let n = if n.length_squared() > 1e-12 {
-                            n
-                        } else {
-                            n_face
-                        };
-                        shade(Vec3::new(a[1], a[2], a[3]), n)
-                    });
+                    let screen = idx.map(|i| screen[i]);
+                    let pixels = PhongPixels {
+                        fast: match &phong4 {
+                            Some(fast) => fast,
+                            None => {
+                                target.fill(v, screen, &mut |_, a: &[f32; 7]| {
+                                    pixel_shadings += 1;
+                                    let n = Vec3::new(a[4], a[5], a[6]);
+                                    // Opposite vertex normals can cancel; the model then uses
+                                    // the face.
+                                    let n = if n.length_squared() > 1e-12 {
+                                        n
+                                    } else {
+                                        n_face
+                                    };
+                                    shade(Vec3::new(a[1], a[2], a[3]), n)
+                                });
+                                continue;
+                            }
+                        },
+                        lighting,
+                        material,
+                        eye,
+                        face: n_face,
+                        count: &mut pixel_shadings,
+                    };
+                    target.fill(v, screen, &mut { pixels });
                 }
                 Shading::Exact => {
                     let part = mesh.parts[t];
@@ -694,4 +803,77 @@ pub fn render(
         height,
         Rows::all(height),
     )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::geometry::teapot;
+    use crate::light::Light;
+    use crate::shading::material::Specular;
+    use crate::shading::model::Passes;
+    use crate::shading::{Material, Rgb};
+
+    #[test]
+    fn four_pixel_phong_draws_the_scalar_frame_bit_for_bit() {
+        let mesh = teapot(6).unwrap();
+        let camera = Camera {
+            position: [0.5, -9.5, 4.5],
+            look_at: [0.2, 0.0, 1.35],
+            up: [0.0, 0.0, 1.0],
+            fov_deg: 40.0,
+            near: 0.01,
+        };
+        let lights = [
+            Light::Directional {
+                direction: [0.6, -1.0, 1.2],
+                intensity: Rgb::grey(1.0),
+            },
+            Light::Directional {
+                direction: [-1.0, 0.3, 0.2],
+                intensity: Rgb([0.3, 0.2, 0.5]),
+            },
+        ];
+        for specular in [Specular::Phong, Specular::Blinn] {
+            let material = Material {
+                ka: Rgb::grey(0.1),
+                kd: Rgb::grey(0.6),
+                ks: Rgb::grey(0.4),
+                ns: 40.0,
+                ..Material::default()
+            }
+            .coefficients::<Vec3>();
+            let lighting =
+                Lighting::<Vec3>::new(Rgb::grey(1.0), &lights, specular, Passes::default());
+            assert!(Phong4::new(&lighting, &material, camera.eye()).is_some());
+            let frame = |scalar: bool| {
+                SCALAR_ONLY.with(|c| c.set(scalar));
+                let mut r = Renderer::new(320, 240, Rows { begin: 0, end: 240 }).unwrap();
+                r.clear();
+                let stats = r
+                    .draw(
+                        &mesh,
+                        &material,
+                        &camera,
+                        &lighting,
+                        Shading::Phong,
+                        &Options::default(),
+                    )
+                    .unwrap();
+                SCALAR_ONLY.with(|c| c.set(false));
+                (
+                    r.intensity
+                        .iter()
+                        .map(|v| v.to_array().map(f32::to_bits))
+                        .collect::<Vec<_>>(),
+                    stats,
+                )
+            };
+            let (four, four_stats) = frame(false);
+            let (one, one_stats) = frame(true);
+            assert!(one_stats.pixel_shadings > 3000, "{one_stats:?}");
+            assert_eq!(four_stats, one_stats);
+            assert!(four == one, "{specular:?}: the frames differ");
+        }
+    }
 }

@@ -127,9 +127,10 @@ impl Target<'_> {
         // The clipped polygon is planar: one set of gradients serves its whole fan.
         let g = gradients(&[screen[0], screen[1], screen[2]]);
         for k in 1..n - 1 {
-            self.fill_screen([screen[0], screen[k], screen[k + 1]], &mut |x, a| {
-                shade(x, a, &g)
-            });
+            self.fill_screen(
+                [screen[0], screen[k], screen[k + 1]],
+                &mut |x: u32, a: &[f32; N]| shade(x, a, &g),
+            );
         }
     }
 }

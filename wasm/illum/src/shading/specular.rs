@@ -41,8 +41,29 @@ pub fn lobe_with<S: Real>(c: S, n_s: S, whole: Option<i32>) -> S {
     };
     match whole {
         // 0⁰ = 1 here as in powf.
-        Some(k) => c.powi(k),
+        Some(k) => whole_power(c, k.unsigned_abs()),
         None => c.powf(n_s),
+    }
+}
+
+/// `c^k` by repeated squaring, written out: in wasm `powi` is a call to compiler-rt's
+/// `__powisf2` (the same loop, so the same bits). A zero base ends at once, as most of a
+/// highlight's surroundings are (`c` clamped to 0 where `R·V < 0`).
+#[inline]
+fn whole_power<S: Real>(c: S, mut k: u32) -> S {
+    if c == S::ZERO {
+        return if k == 0 { S::ONE } else { S::ZERO };
+    }
+    let (mut base, mut r) = (c, S::ONE);
+    loop {
+        if k & 1 == 1 {
+            r = r * base;
+        }
+        k >>= 1;
+        if k == 0 {
+            return r;
+        }
+        base = base * base;
     }
 }
 
