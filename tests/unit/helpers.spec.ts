@@ -113,6 +113,10 @@ test('link state keeps good fields and names bad ones', () => {
   link.oneOf('mode', ['a', 'b'] as const, (v) => (got.mode = v));
   link.number('absent', 0, 1, (v) => (got.absent = v));
   expect(got).toEqual({ step: 3, mode: 'b' });
-  expect(link.problems).toEqual(['play must be true or false']);
+  // A field no reader asked for is named and dropped; so are many, five by name.
+  expect(link.problems).toEqual(['play must be true or false', "'bad' is not a field of this widget; dropped"]);
+  const many = new LinkState({ a: 1, b: 2, c: 3, d: 4, e: 5, f: 6, g: 7 });
+  many.checkedElsewhere(['g']);
+  expect(many.problems).toEqual(["'a', 'b', 'c', 'd', 'e' and 1 more are not fields of this widget; dropped"]);
   expect(new LinkState([1]).problems).toEqual(['state is not an object']);
 });
