@@ -56,8 +56,16 @@ test('surface methods (97): each mapping does its lookups only when switched on'
 
 test('environment mapping (98): the probe reflects V about N, and the map shows where R lands', async ({ page, problems }) => {
   await open(page, 98, 'envmap-principle');
+  const shown = page.locator(`${W('envmap-principle')} [data-key="N·V"]`);
+  const before = await attr(page, 'envmap-principle', 'data-probe');
   await click(page, `${W('envmap-principle')} canvas[data-index="0"]`, 0.45, 0.5);
-  await expect.poll(async () => (await attr(page, 'envmap-principle', 'data-probe'))?.hit).toBe(true);
+  // The widget probes its default point first; wait for the click's answer, in the numbers too.
+  await expect
+    .poll(async () => {
+      const p = await attr(page, 'envmap-principle', 'data-probe');
+      return Boolean(p?.hit) && JSON.stringify(p) !== JSON.stringify(before) && String(p.n_dot_v) === (await shown.getAttribute('data-value'));
+    })
+    .toBe(true);
   const a = await attr(page, 'envmap-principle', 'data-probe');
   const r = sub(a.normal.map((x: number) => 2 * dot(a.normal, a.view) * x), a.view);
   for (let i = 0; i < 3; i++) expect(a.reflect[i]).toBeCloseTo(r[i], 5);
@@ -66,11 +74,11 @@ test('environment mapping (98): the probe reflects V about N, and the map shows 
   // The map point lies on the unfolded map's picture.
   expect(a.map[0]).toBeGreaterThanOrEqual(0);
   expect(a.map[0]).toBeLessThanOrEqual(256);
-  await expect(page.locator(`${W('envmap-principle')} [data-key="N·V"]`)).toHaveAttribute('data-value', String(a.n_dot_v));
+  await expect(shown).toHaveAttribute('data-value', String(a.n_dot_v));
   // Another map kind changes the unfolded picture, not the lookup direction.
-  const before = await canvasHash(page, `${W('envmap-principle')} canvas[data-index="1"]`);
+  const unfolded = await canvasHash(page, `${W('envmap-principle')} canvas[data-index="1"]`);
   await set(page, 'envmap-principle', 'material.environment.map', 'latlong');
-  await expect.poll(() => canvasHash(page, `${W('envmap-principle')} canvas[data-index="1"]`)).not.toBe(before);
+  await expect.poll(() => canvasHash(page, `${W('envmap-principle')} canvas[data-index="1"]`)).not.toBe(unfolded);
   const b = await attr(page, 'envmap-principle', 'data-probe');
   for (let i = 0; i < 3; i++) expect(b.reflect[i]).toBeCloseTo(a.reflect[i], 4);
   expect(problems.list).toEqual([]);
