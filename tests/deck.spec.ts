@@ -1,4 +1,5 @@
 import { test, expect, slides, atSlide } from './fixtures';
+import { existsSync, readFileSync } from 'node:fs';
 
 test('the lecture has 133 slides, numbered 0..132', () => {
   expect(slides.length).toBe(133);
@@ -141,7 +142,6 @@ test('the Content-Security-Policy allows no inline script and no eval, and nothi
     const policy = /<meta http-equiv="Content-Security-Policy" content="([^"]*)"/.exec(html)?.[1] ?? '';
     return policy.split(';').map((d) => d.trim()).find((d) => d.startsWith('script-src')) ?? '';
   };
-  const { readFileSync, existsSync } = await import('node:fs');
   const files = ['../dist/index.html', '../dist-single/index.html'].map((f) => new URL(f, import.meta.url)).filter((u) => existsSync(u));
   expect(files.length).toBeGreaterThan(0);
   for (const f of files) {

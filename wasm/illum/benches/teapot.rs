@@ -31,6 +31,18 @@ fn main() {
     let lighting = plan(&scene).lighting::<Vec3>(&scene);
     let material = scene.material_of(0).coefficients::<Vec3>();
     let mut renderer = Renderer::new(SIDE, SIDE, Rows::all(SIDE)).expect("renderer");
+    // The teapot into `r` with `shading` (after `r.clear()`).
+    let draw_teapot = |r: &mut Renderer, shading: Shading| {
+        r.draw(
+            &mesh,
+            &material,
+            &scene.camera,
+            &lighting,
+            shading,
+            &Options::default(),
+        )
+        .expect("draw")
+    };
     println!(
         "teapot: {} triangles, {SIDE}×{SIDE}, {frames} frames each",
         mesh.triangles.len()
@@ -42,16 +54,7 @@ fn main() {
         for _ in 0..frames {
             let start = Instant::now();
             renderer.clear();
-            let stats = renderer
-                .draw(
-                    &mesh,
-                    &material,
-                    &scene.camera,
-                    &lighting,
-                    shading,
-                    &Options::default(),
-                )
-                .expect("draw");
+            let stats = draw_teapot(&mut renderer, shading);
             ms.push(start.elapsed().as_secs_f64() * 1e3);
             written = stats.fragments - stats.depth_rejected;
             shaded = stats.pixel_shadings;
@@ -72,16 +75,7 @@ fn main() {
         let t0 = Instant::now();
         renderer.clear();
         let t1 = Instant::now();
-        renderer
-            .draw(
-                &mesh,
-                &material,
-                &scene.camera,
-                &lighting,
-                Shading::Phong,
-                &Options::default(),
-            )
-            .expect("draw");
+        draw_teapot(&mut renderer, Shading::Phong);
         let t2 = Instant::now();
         std::hint::black_box(renderer.to_image());
         let t3 = Instant::now();
@@ -116,15 +110,7 @@ fn main() {
             for (k, r) in renderers.iter_mut().enumerate() {
                 let start = Instant::now();
                 r.clear();
-                r.draw(
-                    &mesh,
-                    &material,
-                    &scene.camera,
-                    &lighting,
-                    Shading::Phong,
-                    &Options::default(),
-                )
-                .expect("draw");
+                draw_teapot(r, Shading::Phong);
                 let ms = start.elapsed().as_secs_f64() * 1e3;
                 per_band[k].push(ms);
                 sum += ms;

@@ -45,16 +45,11 @@ export function logicalCanvas(canvas: HTMLCanvasElement, width: number, height: 
 }
 
 /** Sizes `canvas` to its CSS box at the device pixel ratio and returns a context that draws in
- * CSS pixels, with the box's size. */
+ * CSS pixels, with the box's size: a [`logicalCanvas`] whose logical units are the box's pixels. */
 export function hiDpi(canvas: HTMLCanvasElement, fallback = { width: 300, height: 150 }) {
-  const dpr = pixelRatio();
   const width = canvas.clientWidth || fallback.width;
   const height = canvas.clientHeight || fallback.height;
-  const w = Math.round(width * dpr), h = Math.round(height * dpr);
-  if (canvas.width !== w) canvas.width = w;
-  if (canvas.height !== h) canvas.height = h;
-  const g = canvas.getContext('2d')!;
-  g.setTransform(dpr, 0, 0, dpr, 0, 0);
+  const { g } = logicalCanvas(canvas, width, height);
   g.clearRect(0, 0, width, height);
   return { g, width, height };
 }

@@ -6,7 +6,7 @@
 // vectors; a table lists the numbers, every one of them the core's.
 
 import type { Diagram, DiagramHit, DiagramSlide, RayNode } from '../engine/generated/core';
-import { logicalCanvas, pointerFraction } from '../ui/canvas';
+import { arrowKeys, logicalCanvas, pointerFraction } from '../ui/canvas';
 import { select, slider } from '../ui/controls';
 import { Kit } from '../ui/kit';
 import { LinkState } from '../ui/link-state';
@@ -59,7 +59,7 @@ export const mount: MountFn = (root, ctx) => {
     root,
     ctx,
     `<div class="rd">
-      <canvas class="rd-canvas" width="${CW}" height="${CH}" data-role="image" tabindex="0" aria-label="side view of the ray diagram: drag the eye (white), the aim point (orange ring) or the light (yellow); or press E, A or L to pick one and move it with the arrow keys"></canvas>
+      <canvas class="rd-canvas" width="${CW}" height="${CH}" data-role="image" tabindex="0" aria-label="side view of the ray diagram: drag the eye (white), the aim point (orange ring) or the light (yellow)"></canvas>
       <div data-role="chrome"></div>
       <div class="widget-controls" data-role="controls"></div>
       <table class="rad-numbers" data-role="numbers"></table>
@@ -249,25 +249,23 @@ export const mount: MountFn = (root, ctx) => {
   let keyed: Handle = 'light';
   const picks: Record<string, Handle> = { e: 'eye', a: 'aim', l: 'light' };
   canvas.addEventListener('keydown', (ev) => {
-    if (ev.altKey || ev.ctrlKey || ev.metaKey) return;
     const pick = picks[ev.key.toLowerCase()];
-    if (pick) {
-      keyed = pick;
-      ev.stopPropagation();
-      return;
-    }
-    const m: Record<string, [number, number]> = { ArrowLeft: [-1, 0], ArrowRight: [1, 0], ArrowUp: [0, 1], ArrowDown: [0, -1] };
-    const d = m[ev.key];
-    if (!d || !diagram) return;
-    ev.preventDefault();
+    if (!pick || ev.altKey || ev.ctrlKey || ev.metaKey) return;
+    keyed = pick;
     ev.stopPropagation();
-    const step = ev.shiftKey ? 0.5 : 0.1;
-    const p = diagram[keyed];
-    const clamp = (v: number) => Math.max(-10, Math.min(10, v));
-    const moved: [number, number] = [Number(clamp(p[0] + d[0] * step).toFixed(3)), Number(clamp(p[1] + d[1] * step).toFixed(3))];
-    state = { ...state, eye: diagram.eye, aim: diagram.aim, light: diagram.light, [keyed]: moved };
-    void changed();
   });
+  kit.onDestroy(
+    arrowKeys([canvas], 'press E, A or L to pick one and move it with the arrow keys (shift: larger steps)', (dx, dy, big) => {
+      if (!diagram) return;
+      const step = big ? 0.5 : 0.1;
+      const p = diagram[keyed];
+      const clamp = (v: number) => Math.max(-10, Math.min(10, v));
+      // Up on the screen is +z in the diagram's plane.
+      const moved: [number, number] = [Number(clamp(p[0] + dx * step).toFixed(3)), Number(clamp(p[1] - dy * step).toFixed(3))];
+      state = { ...state, eye: diagram.eye, aim: diagram.aim, light: diagram.light, [keyed]: moved };
+      void changed();
+    }),
+  );
 
   void (async () => {
     const link = new LinkState(ctx.initialState, start as unknown as Record<string, unknown>);

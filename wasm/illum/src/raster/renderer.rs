@@ -191,9 +191,9 @@ impl<const N: usize, F: FnMut(u32, &[f32; N]) -> Vec3> Shade<N> for F {
 }
 
 /// Phong shading's pixels (attributes: depth, position, normal) of one triangle, four at a time
-/// where [`Phong4`] covers the model, otherwise one at a time by the scalar model.
+/// where [`Phong4`] covers the model (`fast`), otherwise one at a time by the scalar model.
 struct PhongPixels<'a> {
-    fast: &'a Phong4,
+    fast: Option<&'a Phong4>,
     lighting: &'a Lighting<Vec3>,
     material: &'a Coefficients<Vec3>,
     eye: Vec3,
@@ -219,11 +219,14 @@ impl Shade<7> for PhongPixels<'_> {
     }
 
     #[inline]
-    fn four(&mut self, _: [u32; 4], a: &[[f32; 7]; 4]) -> [Vec3; 4] {
+    fn four(&mut self, x: [u32; 4], a: &[[f32; 7]; 4]) -> [Vec3; 4] {
+        let Some(fast) = self.fast else {
+            return [0, 1, 2, 3].map(|k| self.one(x[k], &a[k]));
+        };
         *self.count += 4;
         let p = a.map(|a| Vec3::new(a[1], a[2], a[3]));
         let n = a.map(|a| Vec3::new(a[4], a[5], a[6]));
-        self.fast.shade(p, n, self.face)
+        fast.shade(p, n, self.face)
     }
 }
 
@@ -558,33 +561,15 @@ impl Renderer {
                             attr: [0.0, p.x, p.y, p.z, n.x, n.y, n.z],
                         }
                     });
-                    let screen = idx.map(|i| screen[i]);
-                    let pixels = PhongPixels {
-                        fast: match &phong4 {
-                            Some(fast) => fast,
-                            None => {
-                                target.fill(v, screen, &mut |_, a: &[f32; 7]| {
-                                    pixel_shadings += 1;
-                                    let n = Vec3::new(a[4], a[5], a[6]);
-                                    // Opposite vertex normals can cancel; the model then uses
-                                    // the face.
-                                    let n = if n.length_squared() > 1e-12 {
-                                        n
-                                    } else {
-                                        n_face
-                                    };
-                                    shade(Vec3::new(a[1], a[2], a[3]), n)
-                                });
-                                continue;
-                            }
-                        },
+                    let mut pixels = PhongPixels {
+                        fast: phong4.as_ref(),
                         lighting,
                         material,
                         eye,
                         face: n_face,
                         count: &mut pixel_shadings,
                     };
-                    target.fill(v, screen, &mut { pixels });
+                    target.fill(v, idx.map(|i| screen[i]), &mut pixels);
                 }
                 Shading::Exact => {
                     let part = mesh.parts[t];
