@@ -34,7 +34,9 @@ export function crispWhenMagnified(canvas: HTMLCanvasElement) {
  * onto it, so lines and text stay sharp at any zoom. The caller draws from the identity of this
  * transform; `scale` is backing pixels per logical unit. */
 export function logicalCanvas(canvas: HTMLCanvasElement, width: number, height: number) {
-  const shown = canvas.getBoundingClientRect().width || width;
+  // The box's own width, not its zoomed one: the slide's fit tries smaller zooms on the way to
+  // the one it keeps, and a drawing made during a trial must stay sharp at the final zoom.
+  const shown = canvas.clientWidth || width;
   const scale = Math.max(1, Math.min(4, (shown * pixelRatio()) / width));
   const w = Math.round(width * scale), h = Math.round(height * scale);
   if (canvas.width !== w) canvas.width = w;
