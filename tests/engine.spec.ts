@@ -118,10 +118,11 @@ test('a cheap frame is split where the last frame’s work halves, one band per 
     expect(f.bands[f.bands.length - 1][1]).toBe(512);
   }
   if (r.size > 1) {
-    // Later frames: after a frame whose bands took under 20 ms per worker, one band per worker,
-    // cut by the work (the teapot does not fill the rows evenly, so the bands are not equal).
+    // Later frames: after a frame whose bands took under 50 ms per worker (the client's
+    // ONE_BAND_PER_WORKER_MS), one band per worker, cut by the work (the teapot does not fill the
+    // rows evenly, so the bands are not equal).
     for (let i = 1; i < r.frames.length; i++) {
-      const cheap = r.frames[i - 1].ms.reduce((a: number, b: number) => a + b, 0) / r.size < 20;
+      const cheap = r.frames[i - 1].ms.reduce((a: number, b: number) => a + b, 0) / r.size < 50;
       expect(r.frames[i].bands.length).toBe(cheap ? r.size : r.size * 2);
       const sizes = r.frames[i].bands.map(([s, e]: number[]) => e - s);
       expect(Math.max(...sizes) - Math.min(...sizes)).toBeGreaterThan(1);

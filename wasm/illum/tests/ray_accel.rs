@@ -10,8 +10,8 @@ use illum::ray::accel::raydef::{bunny, RayDef, BUNNY_HITS};
 use illum::ray::accel::{Accelerated, Aggregate, Structure};
 use illum::ray::counts::Counts;
 use illum::ray::{
-    any_hit, closest_hit, Aabb, Csg, Plane, Quadric, Ray64, Shape, Solid, Sphere, TriangleMesh,
-    TriangleTest,
+    any_hit, closest_hit, Aabb, Csg, Hit, Plane, Quadric, Ray64, Shape, Solid, Sphere,
+    TriangleMesh, TriangleTest,
 };
 use illum::sample::Rng;
 
@@ -65,6 +65,7 @@ fn agree_on(structures: &[Structure], shapes: &[Shape], rays: &[Ray64], what: &s
                 );
             }
         }
+        packets_agree(&a, rays, &want, &format!("{what}, {structure:?}"));
         // On scenes of many primitives a structure tests far fewer.
         if primitives > 500 {
             assert!(
@@ -74,6 +75,37 @@ fn agree_on(structures: &[Structure], shapes: &[Shape], rays: &[Ray64], what: &s
         }
     }
     want.iter().filter(|h| h.is_some()).count()
+}
+
+/// The rays cast together (`closest_hits`, which the BVH takes as packets) give each ray its
+/// own hit, bit for bit: in the order given, grouped by the signs of their directions (so the
+/// packets form even where neighbours in the list share no box), and in a bounded interval.
+fn packets_agree(a: &Accelerated, rays: &[Ray64], want: &[Option<Hit>], what: &str) {
+    let octant = |r: &Ray64| (0..3).fold(0, |m, k| m | ((r.direction[k] < 0.0) as u8) << k);
+    let mut by_octant: Vec<usize> = (0..rays.len()).collect();
+    by_octant.sort_by_key(|&i| octant(&rays[i]));
+    let given: Vec<usize> = (0..rays.len()).collect();
+    for (label, order) in [("as given", &given), ("by octant", &by_octant)] {
+        let group: Vec<Ray64> = order.iter().map(|&i| rays[i]).collect();
+        let mut got = Vec::new();
+        a.closest_hits(&group, 0.0, f64::INFINITY, &mut Counts::default(), &mut got);
+        assert_eq!(got.len(), rays.len());
+        for (k, &i) in order.iter().enumerate() {
+            assert_eq!(got[k], want[i], "{what}: ray {i} in a packet ({label})");
+        }
+    }
+    let group: Vec<Ray64> = by_octant.iter().map(|&i| rays[i]).collect();
+    let (t_min, t_max) = (1.0, 30.0);
+    let mut got = Vec::new();
+    a.closest_hits(&group, t_min, t_max, &mut Counts::default(), &mut got);
+    for (k, ray) in group.iter().enumerate() {
+        let alone = a.closest_hit(ray, t_min, t_max, &mut Counts::default());
+        assert_eq!(
+            got[k], alone,
+            "{what}: ray {} in a packet, t in (1, 30)",
+            by_octant[k]
+        );
+    }
 }
 
 fn bunny_shapes() -> Vec<Shape> {
@@ -155,6 +187,52 @@ fn raydef_hit_count_with_a_bvh() {
         })
         .count();
     assert_eq!(n, BUNNY_HITS);
+}
+
+/// The definition's rays in tiles of 8×4 pixels (the raycast scene's packets) and row by row
+/// (`illum raybench`'s), cast together: every ray's own hit, bit for bit, and the hit count.
+#[test]
+fn raydef_packets_give_every_ray_its_own_hit() {
+    let a = Accelerated::build(bunny_shapes(), Structure::Bvh);
+    let def = RayDef::get();
+    let rays = def.all_rays();
+    let mut one = Counts::default();
+    let alone: Vec<Option<Hit>> = rays
+        .iter()
+        .map(|r| a.closest_hit(r, 0.0, f64::INFINITY, &mut one))
+        .collect();
+    let (w, h) = (def.width as usize, def.height as usize);
+    let mut tiles = Vec::with_capacity(w * h);
+    for top in (0..h).step_by(4) {
+        for left in (0..w).step_by(8) {
+            for row in top..(top + 4).min(h) {
+                tiles.extend((left..(left + 8).min(w)).map(|col| row * w + col));
+            }
+        }
+    }
+    let given: Vec<usize> = (0..w * h).collect();
+    for order in [tiles, given] {
+        let group: Vec<Ray64> = order.iter().map(|&k| rays[k]).collect();
+        let mut got = Vec::new();
+        let mut c = Counts::default();
+        a.closest_hits(&group, 0.0, f64::INFINITY, &mut c, &mut got);
+        for (j, &k) in order.iter().enumerate() {
+            assert_eq!(got[j], alone[k], "ray {k}");
+        }
+        assert_eq!(got.iter().filter(|h| h.is_some()).count(), BUNNY_HITS);
+        // The packets test about as many triangles as the rays alone (they enter the same
+        // leaves; only the order, and so the limits met on the way, can differ).
+        let tests = c.primitive_tests() as f64 / rays.len() as f64;
+        assert!(tests < 2.0, "{tests} triangle tests per ray");
+        // The packets ran: a ray's own box tests are left for the leaves (the interval test
+        // of the whole packet decides the inner nodes).
+        assert!(
+            c.node_box * 3 < one.node_box,
+            "{} {}",
+            c.node_box,
+            one.node_box
+        );
+    }
 }
 
 /// Every kind of shape, with an unbounded plane and a Möller–Trumbore mesh among them.

@@ -101,10 +101,12 @@ const SPLIT_PIXELS = 128 * 128;
 const BANDS_PER_WORKER = 2;
 /** A frame whose last time shared by the workers (the bands' sum over the pool's size) was less
  * than this (ms) gets one band per worker: each band has a fixed cost (the request, the
- * vertices, every triangle's test against the band), and the balanced split already evens out
- * the work. (Judged by the whole frame, not its slowest band, so the choice does not flip with
- * the number of bands.) */
-const ONE_BAND_PER_WORKER_MS = 20;
+ * vertices, every triangle's test against the band), and a worker idles between two of its bands
+ * while its reply and the next request cross the main thread; the balanced split already evens
+ * out the work. (Judged by the whole frame, not its slowest band, so the choice does not flip with
+ * the number of bands.) Ray casting the bunny, about 40 ms of work, took 33 ms in four bands on
+ * two workers and 23 ms in two. */
+const ONE_BAND_PER_WORKER_MS = 50;
 
 export class Engine {
   readonly size: number;

@@ -83,13 +83,17 @@ impl Params for Raycast {
     }
 }
 
-/// Work of one band of `raycast` (adds up over the bands of a frame).
+/// Work of one band of `raycast` (summed over the bands of a frame: the rays and hits are the
+/// frame's; the tests are those the bands' packets made, and a band that cuts through a tile
+/// casts it as two smaller packets).
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, ts_rs::TS)]
 pub struct RaycastWork {
     pub rays: u64,
     pub hits: u64,
     /// Ray–primitive tests.
     pub tests: u64,
+    /// Slab tests of node boxes: a ray's own, and a BVH packet's interval tests (one per box
+    /// for the whole packet).
     pub node_boxes: u64,
     pub cells: u64,
 }
@@ -154,13 +158,29 @@ fn raycast(session: &mut Session, p: Raycast, screen: &Screen) -> Result<Rendere
     let mut img = RgbaImage::new(screen.width, rows.len());
     let mut counts = Counts::default();
     let mut hits = 0;
-    for (y, row) in rows.range().enumerate() {
-        for col in 0..screen.width {
-            let ray = camera.ray(col, row);
-            let rgb = match scene
-                .value
-                .closest_hit(&ray, 0.0, f64::INFINITY, &mut counts)
-            {
+    // Strips of four rows, each cast as tiles of 4×4 pixels: neighbouring rays, which the BVH
+    // traces as one packet.
+    let range = rows.range();
+    let mut pixels = Vec::new();
+    let mut rays = Vec::new();
+    let mut found = Vec::new();
+    for top in range.clone().step_by(4) {
+        pixels.clear();
+        for left in (0..screen.width).step_by(8) {
+            for row in top..(top + 4).min(range.end) {
+                for col in left..(left + 8).min(screen.width) {
+                    pixels.push((col, row));
+                }
+            }
+        }
+        rays.clear();
+        rays.extend(pixels.iter().map(|&(col, row)| camera.ray(col, row)));
+        found.clear();
+        scene
+            .value
+            .closest_hits(&rays, 0.0, f64::INFINITY, &mut counts, &mut found);
+        for ((&(col, row), ray), hit) in pixels.iter().zip(&rays).zip(&found) {
+            let rgb = match hit {
                 Some(h) => {
                     hits += 1;
                     let s = (0.15 + 0.85 * h.normal.dot(ray.direction).abs()) as f32;
@@ -168,7 +188,7 @@ fn raycast(session: &mut Session, p: Raycast, screen: &Screen) -> Result<Rendere
                 }
                 None => [0.07, 0.08, 0.11],
             };
-            img.set_rgb(col, y as u32, rgb);
+            img.set_rgb(col, row - range.start, rgb);
         }
     }
     let stats = RaycastStats {

@@ -46,7 +46,21 @@ fn bands_assemble_into_the_frame_with_additive_work() {
             });
         }
         assert!(pixels == full.images[0].pixels, "{}: bands differ", e.name);
-        assert_eq!(work.unwrap(), full.stats["work"], "{}", e.name);
+        let (work, whole) = (work.unwrap(), &full.stats["work"]);
+        if e.name == "raycast" {
+            // Ray casting traces tiles of 8×4 pixels as packets, and a band that cuts through
+            // a tile casts it as two smaller packets: the rays and the hits add up; the box and
+            // triangle tests are the work the bands' packets did, near the whole frame's.
+            for key in ["rays", "hits"] {
+                assert_eq!(work[key], whole[key], "raycast: {key}");
+            }
+            for key in ["tests", "node_boxes"] {
+                let (a, b) = (work[key].as_f64().unwrap(), whole[key].as_f64().unwrap());
+                assert!((a - b).abs() <= 0.1 * b, "raycast: {key} {a} against {b}");
+            }
+        } else {
+            assert_eq!(work, *whole, "{}", e.name);
+        }
     }
 }
 

@@ -58,7 +58,8 @@ counts! {
     /// empty left side of an intersection or a difference).
     saved_by_csg_short_circuit,
     /// Slab tests of the bounding boxes of acceleration-structure nodes (BVH children, octree
-    /// nodes), see [`super::accel`].
+    /// nodes), see [`super::accel`]; a BVH packet's interval test of a box counts once for the
+    /// packet.
     node_box,
     /// Cells of a regular grid or leaves of an octree that a traversal stepped through.
     cell,

@@ -582,7 +582,8 @@ saved_by_bounding_box: number,
 saved_by_csg_short_circuit: number, 
 /**
  * Slab tests of the bounding boxes of acceleration-structure nodes (BVH children, octree
- * nodes), see [`super::accel`].
+ * nodes), see [`super::accel`]; a BVH packet's interval test of a box counts once for the
+ * packet.
  */
 node_box: number, 
 /**
@@ -701,7 +702,8 @@ saved_by_bounding_box: number,
 saved_by_csg_short_circuit: number, 
 /**
  * Slab tests of the bounding boxes of acceleration-structure nodes (BVH children, octree
- * nodes), see [`super::accel`].
+ * nodes), see [`super::accel`]; a BVH packet's interval test of a box counts once for the
+ * packet.
  */
 node_box: number, 
 /**
@@ -1107,7 +1109,12 @@ export type RaycastWork = { rays: number, hits: number,
 /**
  * Ray–primitive tests.
  */
-tests: number, node_boxes: number, cells: number, };
+tests: number, 
+/**
+ * Slab tests of node boxes: a ray's own, and a BVH packet's interval tests (one per box
+ * for the whole packet).
+ */
+node_boxes: number, cells: number, };
 
 export type RaycastStats = { structure: Structure, plan: Choice, primitives: number, 
 /**

@@ -56,6 +56,23 @@ pub trait Aggregate {
 
     /// Whether anything is hit in `(t_min, t_max)`; stops at the first hit found.
     fn any_hit(&self, ray: &Ray64, t_min: f64, t_max: f64, counts: &mut Counts) -> bool;
+
+    /// The nearest hit of each of `rays`, appended to `out` in order: the same hits as
+    /// [`Aggregate::closest_hit`] ray by ray. Neighbouring rays given together may be traced
+    /// together (the BVH takes them as packets).
+    fn closest_hits(
+        &self,
+        rays: &[Ray64],
+        t_min: f64,
+        t_max: f64,
+        counts: &mut Counts,
+        out: &mut Vec<Option<Hit>>,
+    ) {
+        out.extend(
+            rays.iter()
+                .map(|r| self.closest_hit(r, t_min, t_max, counts)),
+        );
+    }
 }
 
 /// What a test found, before it is turned into a [`Hit`] (only the winner is).
@@ -274,6 +291,21 @@ impl<P: Primitives> Aggregate for Built<P> {
             Built::Octree(o) => o.any_hit(ray, t_min, t_max, c),
         }
     }
+
+    fn closest_hits(
+        &self,
+        rays: &[Ray64],
+        t_min: f64,
+        t_max: f64,
+        c: &mut Counts,
+        out: &mut Vec<Option<Hit>>,
+    ) {
+        match self {
+            Built::Bvh(b) => b.closest_hits(rays, t_min, t_max, c, out),
+            Built::Grid(g) => g.closest_hits(rays, t_min, t_max, c, out),
+            Built::Octree(o) => o.closest_hits(rays, t_min, t_max, c, out),
+        }
+    }
 }
 
 /// The primitives a structure over `shapes` is built over: a mesh's triangles one by one,
@@ -378,5 +410,22 @@ impl Aggregate for Accelerated {
             super::hit::Intersect::intersect_counted(&self.shapes[i], ray, t_min, t_max, c)
                 .is_some()
         }) || built.any_hit(ray, t_min, t_max, c)
+    }
+
+    fn closest_hits(
+        &self,
+        rays: &[Ray64],
+        t_min: f64,
+        t_max: f64,
+        c: &mut Counts,
+        out: &mut Vec<Option<Hit>>,
+    ) {
+        match &self.built {
+            // Without unbounded shapes the structure's hits are the scene's.
+            Some(built) if self.unbounded.is_empty() => {
+                built.closest_hits(rays, t_min, t_max, c, out)
+            }
+            _ => out.extend(rays.iter().map(|r| self.closest_hit(r, t_min, t_max, c))),
+        }
     }
 }

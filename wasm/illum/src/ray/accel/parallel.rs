@@ -24,15 +24,15 @@ fn cast_chunk<A: Aggregate + ?Sized>(
     rays: &[Ray64],
     counts: &mut Counts,
 ) -> Vec<Option<CastHit>> {
-    rays.iter()
-        .map(|r| {
-            scene
-                .closest_hit(r, 0.0, f64::INFINITY, counts)
-                .map(|h| CastHit {
-                    t: h.t,
-                    object: h.object,
-                    primitive: h.primitive,
-                })
+    let mut hits = Vec::with_capacity(rays.len());
+    scene.closest_hits(rays, 0.0, f64::INFINITY, counts, &mut hits);
+    hits.into_iter()
+        .map(|h| {
+            h.map(|h| CastHit {
+                t: h.t,
+                object: h.object,
+                primitive: h.primitive,
+            })
         })
         .collect()
 }

@@ -8,9 +8,11 @@
 //!   register per row, so the slab test of all four children is a handful of vector operations
 //!   (SSE2 natively, `simd128` in the browser — through glam's `Vec4`);
 //! - [`traverse`]: front to back (the nearest child box first), skipping every box that starts
-//!   beyond the nearest hit so far; a shadow feeler stops at the first hit.
+//!   beyond the nearest hit so far; a shadow feeler stops at the first hit;
+//! - [`packet`]: sixteen neighbouring rays walking the tree together.
 
 pub mod build;
+pub mod packet;
 pub mod traverse;
 
 use super::Primitives;

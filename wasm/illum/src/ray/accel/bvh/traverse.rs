@@ -19,7 +19,7 @@ use crate::ray::counts::Counts;
 use crate::ray::hit::Hit;
 use crate::ray::ray::Ray64;
 use crate::ray::real::Real;
-use glam::Vec4;
+use glam::{DVec3, Vec4};
 
 /// Entries of the traversal stack kept on the machine stack; a deeper tree (three entries per
 /// level at most) spills into a vector.
@@ -28,54 +28,117 @@ const U32: f32 = f32::EPSILON / 2.0;
 /// What a zero direction component becomes.
 const TINY: f32 = 1.0 / (1u64 << 60) as f32;
 
-/// A ray in the form the slab test uses.
+/// A ray's constants of the slab test, one number per axis (the single ray's walk splats them
+/// over a node's four boxes; a packet puts sixteen rays' side by side).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Slab {
+    pub(super) inv: [f32; 3],
+    pub(super) c_near: [f32; 3],
+    pub(super) c_far: [f32; 3],
+    /// Row of `Node::planes` holding the near (and far) plane of each axis.
+    pub(super) near: [usize; 3],
+    pub(super) far: [usize; 3],
+    /// `t` of the scaled direction per `t` of the given one.
+    pub(super) per_t: f64,
+    /// All constants finite: culling is safe.
+    pub(super) cull: bool,
+}
+
+/// What a ray's slab constants are made of: its direction scaled by a power of two to
+/// `‖u‖∞ ∈ [1, 2)` and rounded to f32 (a zero component made [`TINY`]), its origin in f32, the
+/// widening `Δ` and the `t` of the scaled direction per `t` of the given one.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Scaled {
+    pub(super) u: [f32; 3],
+    pub(super) o: [f32; 3],
+    pub(super) delta: f32,
+    pub(super) per_t: f64,
+}
+
+impl Scaled {
+    #[inline]
+    pub(super) fn new(ray: &Ray64, reach: f32) -> Scaled {
+        let (u, per_t) = Scaled::direction(ray.direction);
+        let (o, delta) = Scaled::origin(ray.origin, reach);
+        Scaled { u, o, delta, per_t }
+    }
+
+    /// The scaled direction and the `t` of it per `t` of `d`.
+    #[inline]
+    pub(super) fn direction(d: DVec3) -> ([f32; 3], f64) {
+        let (scale, per_t) = pow2_normalizer(largest(d.abs().to_array()));
+        let u = [0, 1, 2].map(|k| {
+            let dk = (d[k] * scale) as f32;
+            if dk.abs() < TINY {
+                TINY
+            } else {
+                dk
+            }
+        });
+        (u, per_t)
+    }
+
+    /// The origin in f32 and the widening `Δ` (the same for every ray from one point).
+    #[inline]
+    pub(super) fn origin(o: DVec3, reach: f32) -> ([f32; 3], f32) {
+        let o = o.as_vec3();
+        (
+            o.to_array(),
+            8.0 * U32 * (reach + 2.0 * largest(o.abs().to_array())),
+        )
+    }
+}
+
+impl Slab {
+    pub(super) fn new(ray: &Ray64, reach: f32) -> Slab {
+        let s = Scaled::new(ray, reach);
+        let mut slab = Slab {
+            inv: [0.0; 3],
+            c_near: [0.0; 3],
+            c_far: [0.0; 3],
+            near: [0; 3],
+            far: [0; 3],
+            per_t: s.per_t,
+            cull: false,
+        };
+        let mut cull = s.o.iter().all(|x| x.is_finite()) && s.delta.is_finite();
+        for k in 0..3 {
+            let i = 1.0 / s.u[k];
+            let pad = s.delta * i.abs();
+            let oi = s.o[k] * i;
+            slab.inv[k] = i;
+            slab.c_near[k] = oi + pad;
+            slab.c_far[k] = oi - pad;
+            cull &= (oi + pad).is_finite() && (oi - pad).is_finite();
+            (slab.near[k], slab.far[k]) = if i >= 0.0 { (k, k + 3) } else { (k + 3, k) };
+        }
+        slab.cull = cull;
+        slab
+    }
+}
+
+/// A ray in the form the single ray's slab test uses: its constants over four lanes.
 struct BoxRay {
     inv: [Vec4; 3],
     c_near: [Vec4; 3],
     c_far: [Vec4; 3],
-    /// Row of `Node::planes` holding the near (and far) plane of each axis.
     near: [usize; 3],
     far: [usize; 3],
-    /// `t` of the scaled direction per `t` of the given one.
     per_t: f64,
-    /// All constants finite: culling is safe.
     cull: bool,
 }
 
 impl BoxRay {
     fn new(ray: &Ray64, reach: f32) -> BoxRay {
-        let d = ray.direction;
-        let scale = pow2_normalizer(d.abs().max_element());
-        let mut inv = [Vec4::ZERO; 3];
-        let mut c_near = [Vec4::ZERO; 3];
-        let mut c_far = [Vec4::ZERO; 3];
-        let mut near = [0; 3];
-        let mut far = [0; 3];
-        let o = ray.origin.as_vec3();
-        let delta = 8.0 * U32 * (reach + 2.0 * o.abs().max_element());
-        let mut cull = o.is_finite() && delta.is_finite();
-        for k in 0..3 {
-            let mut dk = (d[k] * scale) as f32;
-            if dk.abs() < TINY {
-                dk = TINY;
-            }
-            let i = 1.0 / dk;
-            let pad = delta * i.abs();
-            let oi = o[k] * i;
-            inv[k] = Vec4::splat(i);
-            c_near[k] = Vec4::splat(oi + pad);
-            c_far[k] = Vec4::splat(oi - pad);
-            cull &= (oi + pad).is_finite() && (oi - pad).is_finite();
-            (near[k], far[k]) = if i >= 0.0 { (k, k + 3) } else { (k + 3, k) };
-        }
+        let s = Slab::new(ray, reach);
         BoxRay {
-            inv,
-            c_near,
-            c_far,
-            near,
-            far,
-            per_t: 1.0 / scale,
-            cull,
+            inv: s.inv.map(Vec4::splat),
+            c_near: s.c_near.map(Vec4::splat),
+            c_far: s.c_far.map(Vec4::splat),
+            near: s.near,
+            far: s.far,
+            per_t: s.per_t,
+            cull: s.cull,
         }
     }
 
@@ -105,7 +168,7 @@ impl BoxRay {
 }
 
 /// What a leaf visit tells the walk.
-enum Visit {
+pub(super) enum Visit {
     Continue,
     /// A nearer hit at this `t`: boxes beyond it need no visit.
     Limit(f64),
@@ -113,23 +176,37 @@ enum Visit {
     Stop,
 }
 
-/// The power of two `s` with `s·x ∈ [1, 2)`, from the exponent bits (the general routine,
-/// which also handles subnormal and huge `x`, takes a logarithm: too slow once per ray).
-fn pow2_normalizer(x: f64) -> f64 {
+/// The largest of three values, by comparisons: a scalar `max` is a library call in wasm
+/// (whose own instruction treats NaN differently). What comes of a NaN depends on its place;
+/// the callers check finiteness.
+fn largest<T: PartialOrd + Copy>([x, y, z]: [T; 3]) -> T {
+    let m = if y > x { y } else { x };
+    if z > m {
+        z
+    } else {
+        m
+    }
+}
+
+/// The power of two `s` with `s·x ∈ [1, 2)` and its inverse, from the exponent bits (the
+/// general routine, which also handles subnormal and huge `x`, takes a logarithm: too slow once
+/// per ray; and the inverse of a power of two is exact).
+fn pow2_normalizer(x: f64) -> (f64, f64) {
     let e = (x.to_bits() >> 52) & 0x7ff;
     if (1..2046).contains(&e) {
-        f64::from_bits((2046 - e) << 52)
+        (f64::from_bits((2046 - e) << 52), f64::from_bits(e << 52))
     } else {
-        <f64 as Real>::pow2_normalizer(x)
+        let s = <f64 as Real>::pow2_normalizer(x);
+        (s, 1.0 / s)
     }
 }
 
 /// The scaled `t` rounded up (for an upper limit) or down (a lower one), in f32.
-fn up(t: f64) -> f32 {
+pub(super) fn up(t: f64) -> f32 {
     super::f32_up(t)
 }
 
-fn down(t: f64) -> f32 {
+pub(super) fn down(t: f64) -> f32 {
     super::f32_down(t)
 }
 
@@ -168,7 +245,12 @@ impl<P: Primitives> Bvh<P> {
             if count > 0 {
                 match leaf(child as usize, count as usize, counts) {
                     Visit::Continue => {}
-                    Visit::Limit(t) => limit = limit.min(up(t * r.per_t)),
+                    Visit::Limit(t) => {
+                        let t = up(t * r.per_t);
+                        if t < limit {
+                            limit = t;
+                        }
+                    }
                     Visit::Stop => break,
                 }
                 continue;
@@ -234,5 +316,19 @@ impl<P: Primitives> Aggregate for Bvh<P> {
             }
         });
         hit
+    }
+
+    fn closest_hits(
+        &self,
+        rays: &[Ray64],
+        t_min: f64,
+        t_max: f64,
+        counts: &mut Counts,
+        out: &mut Vec<Option<Hit>>,
+    ) {
+        let mut stack = super::packet::Stack::default();
+        for packet in rays.chunks(super::packet::PACKET) {
+            self.closest_hits_packet(packet, t_min, t_max, counts, &mut stack, out);
+        }
     }
 }

@@ -1,0 +1,379 @@
+//! Packets of rays through the BVH: up to 32 neighbouring rays (8×4 pixels of a primary-ray
+//! image) walk the tree together.
+//!
+//! - **Inner nodes: one interval test for the packet.** Over the packet, each ray constant of the
+//!   slab test lies in a range (`1/u` from its smallest to its largest value, …), and interval
+//!   arithmetic on those ranges bounds what any of the rays' own tests can give (see
+//!   [`Lanes::interval`]). One vector test of a node's four children against the bounds rejects
+//!   the children no ray can enter, and the packet goes into the others whole. What a node costs
+//!   — fetching it, its test, ordering its children, the stack — is paid once per packet
+//!   instead of once per ray.
+//! - **Leaves: each ray's own test.** Before a leaf's primitives, each ray of the packet takes
+//!   the single ray's conservative f32 slab test of [`super::traverse`] against the leaf's box,
+//!   four rays per SIMD operation (the lanes hold rays here, where the single ray's walk puts a
+//!   node's four boxes on them), with its own interval up to its own nearest hit so far. A ray
+//!   therefore tests the primitives of exactly the leaves its own walk would, and finds the hit
+//!   it finds alone, which is brute force's: only the order in which it meets the leaves can
+//!   differ, and the tie rule of [`Query::consider`] makes that order irrelevant.
+//!
+//! A packet needs rays that share the signs of their direction (they then share the near and
+//! the far plane of each axis) and whose constants fit in f32; any other group is cast ray by
+//! ray.
+
+use super::traverse::{down, up, Scaled};
+use super::{Bvh, Node, EMPTY};
+use crate::ray::accel::{Aggregate, Best, Primitives, Query};
+use crate::ray::counts::Counts;
+use crate::ray::hit::Hit;
+use crate::ray::ray::Ray64;
+use glam::Vec4;
+
+/// Rays in a packet.
+pub const PACKET: usize = 32;
+/// Groups of four rays (one SIMD register each).
+const GROUPS: usize = PACKET / 4;
+
+/// A box to visit: a node, or a leaf's primitives, with the rays that entered it.
+#[derive(Clone, Copy)]
+struct Entry {
+    child: u32,
+    count: u32,
+    /// Bit `i`: ray `i` entered the box.
+    mask: u32,
+    /// A node: a lower bound of every ray's entry `t` (scaled) into it (the largest interval
+    /// bound on the way down). A leaf's rays have their own, on [`Stack::leaf_t`].
+    floor: f32,
+}
+
+/// Each ray's entry `t` (scaled) into a leaf, lane `i % 4` of group `i / 4`.
+type LeafT = [Vec4; GROUPS];
+
+/// The walk's stack, kept between packets: the boxes to visit, and beside it the rays' entry
+/// into each leaf on it (pushed and popped with the leaf's entry, so in the same order).
+#[derive(Default)]
+pub struct Stack {
+    boxes: Vec<Entry>,
+    leaf_t: Vec<LeafT>,
+}
+
+/// The packet's slab-test constants, lane by lane.
+struct Lanes {
+    inv: [[Vec4; 3]; GROUPS],
+    c_near: [[Vec4; 3]; GROUPS],
+    c_far: [[Vec4; 3]; GROUPS],
+    t_min: [Vec4; GROUPS],
+    /// Each ray's upper limit: its nearest hit so far (scaled), or its `t_max`.
+    limit: [Vec4; GROUPS],
+    near: [usize; 3],
+    far: [usize; 3],
+    /// Over the packet's rays, per axis: the smallest and largest `1/u`, the largest near and
+    /// smallest far constant (the interval test below).
+    inv_lo: [f32; 3],
+    inv_hi: [f32; 3],
+    c_near_hi: [f32; 3],
+    c_far_lo: [f32; 3],
+    t_min_lo: f32,
+    /// The largest of the rays' limits.
+    limit_hi: f32,
+    /// Each ray's `t` of the scaled direction per `t`.
+    per_t: [f64; PACKET],
+}
+
+impl Lanes {
+    /// The constants of the rays (at most [`PACKET`]; the lanes beyond are padding no box
+    /// admits), the single ray's (see [`Slab`]) computed four rays at a time, or `None` when
+    /// the rays cannot go as one packet.
+    fn new(rays: &[Ray64], reach: f32, t_min: f64, t_max: f64) -> Option<Lanes> {
+        let n = rays.len();
+        // Each ray's numbers, ray by ray, into one row per quantity (so a group of four is one
+        // load); the padding repeats the last ray, so it widens no range.
+        let mut u = [[0.0f32; PACKET]; 3];
+        let mut o = [[0.0f32; PACKET]; 3];
+        let mut delta = [0.0f32; PACKET];
+        let mut per_t = [0.0f64; PACKET];
+        // Primary rays share their origin: its numbers are worked out once.
+        let shared = rays.iter().all(|r| r.origin == rays[0].origin);
+        let common = Scaled::origin(rays[0].origin, reach);
+        for i in 0..PACKET {
+            let ray = &rays[i.min(n - 1)];
+            let (ui, t) = Scaled::direction(ray.direction);
+            let (oi, d) = if shared {
+                common
+            } else {
+                Scaled::origin(ray.origin, reach)
+            };
+            for k in 0..3 {
+                u[k][i] = ui[k];
+                o[k][i] = oi[k];
+            }
+            delta[i] = d;
+            per_t[i] = t;
+        }
+        let group = |row: &[f32; PACKET], g: usize| Vec4::from_slice(&row[4 * g..4 * g + 4]);
+        let mut inv = [[Vec4::ZERO; 3]; GROUPS];
+        let mut c_near = [[Vec4::ZERO; 3]; GROUPS];
+        let mut c_far = [[Vec4::ZERO; 3]; GROUPS];
+        let mut t_min4 = [Vec4::ZERO; GROUPS];
+        let mut limit = [Vec4::NEG_INFINITY; GROUPS];
+        let mut finite = true;
+        let mut signs = [0u32; 3];
+        // The scaled interval of each ray; the common (0, ∞) needs no per-ray work.
+        let lane_t = |g: usize, t: f64, round: fn(f64) -> f32| {
+            Vec4::from_array(std::array::from_fn(|l| round(t * per_t[4 * g + l])))
+        };
+        for g in 0..GROUPS {
+            let d = group(&delta, g);
+            for k in 0..3 {
+                let o = group(&o[k], g);
+                let i = Vec4::ONE / group(&u[k], g);
+                let pad = d * i.abs();
+                let oi = o * i;
+                (c_near[g][k], c_far[g][k]) = (oi + pad, oi - pad);
+                inv[g][k] = i;
+                finite &= (o.is_finite_mask() & d.is_finite_mask()).all()
+                    && (c_near[g][k].is_finite_mask() & c_far[g][k].is_finite_mask()).all();
+                signs[k] |= 1 << i.cmpge(Vec4::ZERO).bitmask();
+            }
+            if t_min != 0.0 {
+                t_min4[g] = lane_t(g, t_min, down);
+            }
+            let hi = if t_max == f64::INFINITY {
+                Vec4::INFINITY
+            } else {
+                lane_t(g, t_max, up)
+            };
+            let valid = Vec4::from_array(std::array::from_fn(|l| (4 * g + l) as f32))
+                .cmplt(Vec4::splat(n as f32));
+            limit[g] = Vec4::select(valid, hi, Vec4::NEG_INFINITY);
+        }
+        // Every ray's direction has the same signs (each group all 0b0000 or all 0b1111).
+        if !finite || signs.iter().any(|&m| m != 1 << 0b0000 && m != 1 << 0b1111) {
+            return None;
+        }
+        let positive = signs.map(|m| m == 1 << 0b1111);
+        let near = [0, 1, 2].map(|k| if positive[k] { k } else { k + 3 });
+        let far = [0, 1, 2].map(|k| if positive[k] { k + 3 } else { k });
+        // Ranges by vector min and max (a scalar f32 min is a library call in wasm).
+        fn lo(v: impl Fn(usize) -> Vec4) -> f32 {
+            (1..GROUPS).fold(v(0), |m, g| m.min(v(g))).min_element()
+        }
+        fn hi(v: impl Fn(usize) -> Vec4) -> f32 {
+            (1..GROUPS).fold(v(0), |m, g| m.max(v(g))).max_element()
+        }
+        Some(Lanes {
+            inv_lo: [0, 1, 2].map(|k| lo(|g| inv[g][k])),
+            inv_hi: [0, 1, 2].map(|k| hi(|g| inv[g][k])),
+            c_near_hi: [0, 1, 2].map(|k| hi(|g| c_near[g][k])),
+            c_far_lo: [0, 1, 2].map(|k| lo(|g| c_far[g][k])),
+            t_min_lo: lo(|g| t_min4[g]),
+            limit_hi: hi(|g| limit[g]),
+            inv,
+            c_near,
+            c_far,
+            t_min: t_min4,
+            limit,
+            near,
+            far,
+            per_t,
+        })
+    }
+
+    /// The interval test of a node's four child boxes against the whole packet: the mask of
+    /// the children some ray may enter, and a lower bound of every ray's entry `t` into each.
+    ///
+    /// Each ray's slab test computes `fl(fl(b·inv) − c)` per plane. Rounding is monotonic, so
+    /// over the packet that is at least `fl(min(fl(b·inv_lo), fl(b·inv_hi)) − c_hi)` (whatever the
+    /// sign of `b`) and at most the same with max and `c_lo`: if the largest such bound of the
+    /// near planes exceeds the smallest of the far planes, no ray's own test lets it in. One
+    /// vector operation covers the four children, as in the single ray's walk.
+    #[inline(always)]
+    fn interval(&self, n: &Node) -> (Vec4, u32) {
+        let row = |r: usize| Vec4::from_array(n.planes[r]);
+        let mut t_near = Vec4::splat(self.t_min_lo);
+        let mut t_far = Vec4::splat(self.limit_hi);
+        for k in 0..3 {
+            let (lo, hi) = (Vec4::splat(self.inv_lo[k]), Vec4::splat(self.inv_hi[k]));
+            let (b0, b1) = (row(self.near[k]), row(self.far[k]));
+            t_near = t_near.max((b0 * lo).min(b0 * hi) - Vec4::splat(self.c_near_hi[k]));
+            t_far = t_far.min((b1 * lo).max(b1 * hi) - Vec4::splat(self.c_far_lo[k]));
+        }
+        (t_near, t_near.cmple(t_far).bitmask())
+    }
+
+    /// The rays of `active` whose own slab test lets them into child `c` of `n` (the single
+    /// ray's test of [`super::traverse`], four rays at a time), and each one's entry `t`.
+    #[inline(always)]
+    fn rays_entering(&self, n: &Node, c: usize, active: u32, t: &mut LeafT) -> u32 {
+        let plane = |r: usize| Vec4::splat(n.planes[r][c]);
+        let (near, far) = (self.near, self.far);
+        let b0 = [plane(near[0]), plane(near[1]), plane(near[2])];
+        let b1 = [plane(far[0]), plane(far[1]), plane(far[2])];
+        let mut hit = 0;
+        for (g, t) in t.iter_mut().enumerate() {
+            if (active >> (4 * g)) & 0xf == 0 {
+                continue;
+            }
+            let (inv, cn, cf) = (&self.inv[g], &self.c_near[g], &self.c_far[g]);
+            let t0x = b0[0] * inv[0] - cn[0];
+            let t0y = b0[1] * inv[1] - cn[1];
+            let t0z = b0[2] * inv[2] - cn[2];
+            let t1x = b1[0] * inv[0] - cf[0];
+            let t1y = b1[1] * inv[1] - cf[1];
+            let t1z = b1[2] * inv[2] - cf[2];
+            let t_near = t0x.max(t0y).max(t0z.max(self.t_min[g]));
+            let t_far = t1x.min(t1y).min(t1z.min(self.limit[g]));
+            hit |= t_near.cmple(t_far).bitmask() << (4 * g);
+            *t = t_near;
+        }
+        hit & active
+    }
+
+    /// Sets ray `i`'s limit to `t` (scaled) when that is lower.
+    fn lower_limit(&mut self, i: usize, t: f32) {
+        let lane = &mut self.limit[i / 4][i % 4];
+        if t < *lane {
+            *lane = t;
+            let all = (1..GROUPS).fold(self.limit[0], |m, g| m.max(self.limit[g]));
+            self.limit_hi = all.max_element();
+        }
+    }
+
+    /// The rays of `mask` still in range at their entry `t` into a leaf.
+    #[inline(always)]
+    fn in_range(&self, t: &LeafT, mask: u32) -> u32 {
+        let mut m = 0;
+        for (g, (t, limit)) in t.iter().zip(&self.limit).enumerate() {
+            m |= t.cmple(*limit).bitmask() << (4 * g);
+        }
+        m & mask
+    }
+
+    /// The rays of `mask` still in range at a node entered no earlier than `floor`.
+    #[inline(always)]
+    fn beyond(&self, floor: f32, mask: u32) -> u32 {
+        let floor = Vec4::splat(floor);
+        let mut m = 0;
+        for (g, limit) in self.limit.iter().enumerate() {
+            m |= floor.cmple(*limit).bitmask() << (4 * g);
+        }
+        m & mask
+    }
+}
+
+impl<P: Primitives> Bvh<P> {
+    /// The nearest hits of up to [`PACKET`] rays in `(t_min, t_max)`, appended to `out` in
+    /// order: as one packet when the rays allow it, else ray by ray.
+    pub fn closest_hits_packet(
+        &self,
+        rays: &[Ray64],
+        t_min: f64,
+        t_max: f64,
+        counts: &mut Counts,
+        stack: &mut Stack,
+        out: &mut Vec<Option<Hit>>,
+    ) {
+        let n = rays.len().min(PACKET);
+        if n == 0 {
+            return;
+        }
+        let ray = |i: usize| &rays[i.min(n - 1)];
+        let Some(mut lanes) = Lanes::new(&rays[..n], self.reach, t_min, t_max) else {
+            out.extend(
+                rays[..n]
+                    .iter()
+                    .map(|r| self.closest_hit(r, t_min, t_max, counts)),
+            );
+            return;
+        };
+        let queries: [Query<P>; PACKET] =
+            std::array::from_fn(|i| Query::new(&self.prims, ray(i), t_min, t_max));
+        let mut best: [Option<Best>; PACKET] = [None; PACKET];
+        let Stack {
+            boxes: stack,
+            leaf_t,
+        } = stack;
+        stack.clear();
+        leaf_t.clear();
+        stack.push(Entry {
+            child: 0,
+            count: 0,
+            mask: u32::MAX >> (32 - n),
+            floor: f32::NEG_INFINITY,
+        });
+        let mut tests = 0u64;
+        while let Some(e) = stack.pop() {
+            if e.count > 0 {
+                let t = leaf_t.pop().unwrap_or([Vec4::NEG_INFINITY; GROUPS]);
+                let leaf = e.child as usize..(e.child + e.count) as usize;
+                let mut m = lanes.in_range(&t, e.mask);
+                while m != 0 {
+                    let i = m.trailing_zeros() as usize;
+                    m &= m - 1;
+                    let before = best[i].map(|b| b.t);
+                    for k in leaf.clone() {
+                        queries[i].consider(k, &mut best[i], counts);
+                    }
+                    if let Some(b) = best[i] {
+                        if Some(b.t) != before {
+                            lanes.lower_limit(i, up(b.t * lanes.per_t[i]));
+                        }
+                    }
+                }
+                continue;
+            }
+            let active = lanes.beyond(e.floor, e.mask);
+            if active == 0 {
+                continue;
+            }
+            let node = &self.nodes[e.child as usize];
+            tests += node.child.iter().filter(|&&c| c != EMPTY).count() as u64;
+            let (bound, mut may) = lanes.interval(node);
+            let bound = bound.to_array();
+            // The children some ray enters, pushed farthest first (by the bound of their
+            // entry), so that the nearest is taken next.
+            let mut kids = [(0.0f32, e, 0usize); 4];
+            let mut times = [[Vec4::INFINITY; GROUPS]; 4];
+            let mut found = 0;
+            while may != 0 {
+                let c = may.trailing_zeros() as usize;
+                may &= may - 1;
+                let mut entry = Entry {
+                    child: node.child[c],
+                    count: node.count[c],
+                    mask: active,
+                    // Each ray enters the child no earlier than this node, nor than the bound.
+                    floor: if bound[c] > e.floor {
+                        bound[c]
+                    } else {
+                        e.floor
+                    },
+                };
+                if entry.count > 0 {
+                    // A leaf: each ray's own test, so that a ray tests only the primitives of
+                    // the leaves it enters.
+                    tests += active.count_ones() as u64;
+                    entry.mask = lanes.rays_entering(node, c, active, &mut times[c]);
+                    if entry.mask == 0 {
+                        continue;
+                    }
+                }
+                let key = bound[c];
+                let mut j = found;
+                while j > 0 && kids[j - 1].0 < key {
+                    kids[j] = kids[j - 1];
+                    j -= 1;
+                }
+                kids[j] = (key, entry, c);
+                found += 1;
+            }
+            for &(_, entry, c) in &kids[..found] {
+                if entry.count > 0 {
+                    leaf_t.push(times[c]);
+                }
+                stack.push(entry);
+            }
+        }
+        counts.node_box += tests;
+        out.extend((0..n).map(|i| queries[i].hit(best[i])));
+    }
+}
