@@ -4,7 +4,7 @@
 //! - **Inner nodes: one interval test for the packet.** Over the packet, each ray constant of the
 //!   slab test lies in a range (`1/u` from its smallest to its largest value, …), and interval
 //!   arithmetic on those ranges bounds what any of the rays' own tests can give (see
-//!   [`Lanes::interval`]). One vector test of a node's four children against the bounds rejects
+//!   `Lanes::interval`). One vector test of a node's four children against the bounds rejects
 //!   the children no ray can enter, and the packet goes into the others whole. What a node costs
 //!   — fetching it, its test, ordering its children, the stack — is paid once per packet
 //!   instead of once per ray.
@@ -81,7 +81,7 @@ struct Lanes {
 
 impl Lanes {
     /// The constants of the rays (at most [`PACKET`]; the lanes beyond are padding no box
-    /// admits), the single ray's (see [`Slab`]) computed four rays at a time, or `None` when
+    /// admits), the single ray's (see [`super::traverse::Slab`]) computed four rays at a time, or `None` when
     /// the rays cannot go as one packet.
     fn new(rays: &[Ray64], reach: f32, t_min: f64, t_max: f64) -> Option<Lanes> {
         let n = rays.len();

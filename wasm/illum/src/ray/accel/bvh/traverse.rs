@@ -29,7 +29,7 @@ const U32: f32 = f32::EPSILON / 2.0;
 const TINY: f32 = 1.0 / (1u64 << 60) as f32;
 
 /// A ray's constants of the slab test, one number per axis (the single ray's walk splats them
-/// over a node's four boxes; a packet puts sixteen rays' side by side).
+/// over a node's four boxes; a packet computes the same numbers four rays at a time).
 #[derive(Debug, Clone, Copy)]
 pub(super) struct Slab {
     pub(super) inv: [f32; 3],
