@@ -6,6 +6,7 @@
 //! 10⁶ units with tiny objects, rays outside everything, a million triangles.
 
 use glam::DVec3;
+use illum::ray::accel::bvh::packet::TILE;
 use illum::ray::accel::raydef::{bunny, RayDef, BUNNY_HITS};
 use illum::ray::accel::{Accelerated, Aggregate, Structure};
 use illum::ray::counts::Counts;
@@ -189,7 +190,7 @@ fn raydef_hit_count_with_a_bvh() {
     assert_eq!(n, BUNNY_HITS);
 }
 
-/// The definition's rays in tiles of 8×4 pixels (the raycast scene's packets) and row by row
+/// The definition's rays in tiles of 8×4 pixels ([`TILE`], the raycast scene's packets) and row by row
 /// (`illum raybench`'s), cast together: every ray's own hit, bit for bit, and the hit count.
 #[test]
 fn raydef_packets_give_every_ray_its_own_hit() {
@@ -202,11 +203,12 @@ fn raydef_packets_give_every_ray_its_own_hit() {
         .map(|r| a.closest_hit(r, 0.0, f64::INFINITY, &mut one))
         .collect();
     let (w, h) = (def.width as usize, def.height as usize);
+    let (tw, th) = (TILE.0 as usize, TILE.1 as usize);
     let mut tiles = Vec::with_capacity(w * h);
-    for top in (0..h).step_by(4) {
-        for left in (0..w).step_by(8) {
-            for row in top..(top + 4).min(h) {
-                tiles.extend((left..(left + 8).min(w)).map(|col| row * w + col));
+    for top in (0..h).step_by(th) {
+        for left in (0..w).step_by(tw) {
+            for row in top..(top + th).min(h) {
+                tiles.extend((left..(left + tw).min(w)).map(|col| row * w + col));
             }
         }
     }

@@ -6,6 +6,7 @@
 use super::{Rendered, SceneEntry, Screen, Session, TraceEntry};
 use crate::error::Error;
 use crate::image::RgbaImage;
+use crate::ray::accel::bvh::packet::TILE;
 use crate::ray::accel::compare::{self, CompareFigures};
 use crate::ray::accel::grid_trace::{self, GridTraversalRequest};
 use crate::ray::accel::objects::Objects;
@@ -158,17 +159,17 @@ fn raycast(session: &mut Session, p: Raycast, screen: &Screen) -> Result<Rendere
     let mut img = RgbaImage::new(screen.width, rows.len());
     let mut counts = Counts::default();
     let mut hits = 0;
-    // Strips of four rows, each cast as tiles of 4×4 pixels: neighbouring rays, which the BVH
-    // traces as one packet.
-    let range = rows.range();
+    // Strips of rows, each cast tile by tile: neighbouring rays, which the BVH traces as one
+    // packet.
+    let ((tw, th), range) = (TILE, rows.range());
     let mut pixels = Vec::new();
     let mut rays = Vec::new();
     let mut found = Vec::new();
-    for top in range.clone().step_by(4) {
+    for top in range.clone().step_by(th as usize) {
         pixels.clear();
-        for left in (0..screen.width).step_by(8) {
-            for row in top..(top + 4).min(range.end) {
-                for col in left..(left + 8).min(screen.width) {
+        for left in (0..screen.width).step_by(tw as usize) {
+            for row in top..(top + th).min(range.end) {
+                for col in left..(left + tw).min(screen.width) {
                     pixels.push((col, row));
                 }
             }

@@ -68,11 +68,24 @@ pub trait Aggregate {
         counts: &mut Counts,
         out: &mut Vec<Option<Hit>>,
     ) {
-        out.extend(
-            rays.iter()
-                .map(|r| self.closest_hit(r, t_min, t_max, counts)),
-        );
+        one_by_one(self, rays, t_min, t_max, counts, out);
     }
+}
+
+/// The nearest hit of each of `rays` by [`Aggregate::closest_hit`], ray by ray, appended to
+/// `out` (what [`Aggregate::closest_hits`] does where nothing is traced together).
+pub fn one_by_one<A: Aggregate + ?Sized>(
+    scene: &A,
+    rays: &[Ray64],
+    t_min: f64,
+    t_max: f64,
+    counts: &mut Counts,
+    out: &mut Vec<Option<Hit>>,
+) {
+    out.extend(
+        rays.iter()
+            .map(|r| scene.closest_hit(r, t_min, t_max, counts)),
+    );
 }
 
 /// What a test found, before it is turned into a [`Hit`] (only the winner is).
@@ -425,7 +438,7 @@ impl Aggregate for Accelerated {
             Some(built) if self.unbounded.is_empty() => {
                 built.closest_hits(rays, t_min, t_max, c, out)
             }
-            _ => out.extend(rays.iter().map(|r| self.closest_hit(r, t_min, t_max, c))),
+            _ => one_by_one(self, rays, t_min, t_max, c, out),
         }
     }
 }

@@ -50,6 +50,11 @@ impl Node {
         count: [0; 4],
     };
 
+    /// The child boxes it holds (a ray's walk tests each of them).
+    pub fn boxes(&self) -> u64 {
+        self.child.iter().filter(|&&c| c != EMPTY).count() as u64
+    }
+
     fn set_box(&mut self, slot: usize, b: &Aabb) {
         for axis in 0..3 {
             self.planes[axis][slot] = f32_down(b.min[axis]);

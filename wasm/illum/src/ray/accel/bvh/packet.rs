@@ -1,5 +1,5 @@
-//! Packets of rays through the BVH: up to 32 neighbouring rays (8×4 pixels of a primary-ray
-//! image) walk the tree together.
+//! Packets of rays through the BVH: up to 32 neighbouring rays (a [`TILE`] of 8×4 pixels of a
+//! primary-ray image) walk the tree together.
 //!
 //! - **Inner nodes: one interval test for the packet.** Over the packet, each ray constant of the
 //!   slab test lies in a range (`1/u` from its smallest to its largest value, …), and interval
@@ -21,15 +21,17 @@
 //! ray.
 
 use super::traverse::{down, up, Scaled};
-use super::{Bvh, Node, EMPTY};
-use crate::ray::accel::{Aggregate, Best, Primitives, Query};
+use super::{Bvh, Node};
+use crate::ray::accel::{one_by_one, Best, Primitives, Query};
 use crate::ray::counts::Counts;
 use crate::ray::hit::Hit;
 use crate::ray::ray::Ray64;
 use glam::Vec4;
 
+/// The pixels of a primary-ray image that make a packet: 8 columns by 4 rows.
+pub const TILE: (u32, u32) = (8, 4);
 /// Rays in a packet.
-pub const PACKET: usize = 32;
+pub const PACKET: usize = (TILE.0 * TILE.1) as usize;
 /// Groups of four rays (one SIMD register each).
 const GROUPS: usize = PACKET / 4;
 
@@ -81,8 +83,8 @@ struct Lanes {
 
 impl Lanes {
     /// The constants of the rays (at most [`PACKET`]; the lanes beyond are padding no box
-    /// admits), the single ray's (see [`super::traverse::Slab`]) computed four rays at a time, or `None` when
-    /// the rays cannot go as one packet.
+    /// admits): the single ray's, computed four rays at a time. `None` when the rays cannot go
+    /// as one packet.
     fn new(rays: &[Ray64], reach: f32, t_min: f64, t_max: f64) -> Option<Lanes> {
         let n = rays.len();
         // Each ray's numbers, ray by ray, into one row per quantity (so a group of four is one
@@ -278,11 +280,7 @@ impl<P: Primitives> Bvh<P> {
         }
         let ray = |i: usize| &rays[i.min(n - 1)];
         let Some(mut lanes) = Lanes::new(&rays[..n], self.reach, t_min, t_max) else {
-            out.extend(
-                rays[..n]
-                    .iter()
-                    .map(|r| self.closest_hit(r, t_min, t_max, counts)),
-            );
+            one_by_one(self, &rays[..n], t_min, t_max, counts, out);
             return;
         };
         let queries: [Query<P>; PACKET] =
@@ -326,7 +324,7 @@ impl<P: Primitives> Bvh<P> {
                 continue;
             }
             let node = &self.nodes[e.child as usize];
-            tests += node.child.iter().filter(|&&c| c != EMPTY).count() as u64;
+            tests += node.boxes();
             let (bound, mut may) = lanes.interval(node);
             let bound = bound.to_array();
             // The children some ray enters, pushed farthest first (by the bound of their

@@ -28,22 +28,6 @@ const U32: f32 = f32::EPSILON / 2.0;
 /// What a zero direction component becomes.
 const TINY: f32 = 1.0 / (1u64 << 60) as f32;
 
-/// A ray's constants of the slab test, one number per axis (the single ray's walk splats them
-/// over a node's four boxes; a packet computes the same numbers four rays at a time).
-#[derive(Debug, Clone, Copy)]
-pub(super) struct Slab {
-    pub(super) inv: [f32; 3],
-    pub(super) c_near: [f32; 3],
-    pub(super) c_far: [f32; 3],
-    /// Row of `Node::planes` holding the near (and far) plane of each axis.
-    pub(super) near: [usize; 3],
-    pub(super) far: [usize; 3],
-    /// `t` of the scaled direction per `t` of the given one.
-    pub(super) per_t: f64,
-    /// All constants finite: culling is safe.
-    pub(super) cull: bool,
-}
-
 /// What a ray's slab constants are made of: its direction scaled by a power of two to
 /// `‖u‖∞ ∈ [1, 2)` and rounded to f32 (a zero component made [`TINY`]), its origin in f32, the
 /// widening `Δ` and the `t` of the scaled direction per `t` of the given one.
@@ -89,13 +73,28 @@ impl Scaled {
     }
 }
 
-impl Slab {
-    pub(super) fn new(ray: &Ray64, reach: f32) -> Slab {
+/// A ray in the form the single ray's slab test uses: its constants, each splatted over four
+/// lanes (a node's four boxes). A packet computes the same numbers four rays at a time.
+struct BoxRay {
+    inv: [Vec4; 3],
+    c_near: [Vec4; 3],
+    c_far: [Vec4; 3],
+    /// Row of `Node::planes` holding the near (and far) plane of each axis.
+    near: [usize; 3],
+    far: [usize; 3],
+    /// `t` of the scaled direction per `t` of the given one.
+    per_t: f64,
+    /// All constants finite: culling is safe.
+    cull: bool,
+}
+
+impl BoxRay {
+    fn new(ray: &Ray64, reach: f32) -> BoxRay {
         let s = Scaled::new(ray, reach);
-        let mut slab = Slab {
-            inv: [0.0; 3],
-            c_near: [0.0; 3],
-            c_far: [0.0; 3],
+        let mut r = BoxRay {
+            inv: [Vec4::ZERO; 3],
+            c_near: [Vec4::ZERO; 3],
+            c_far: [Vec4::ZERO; 3],
             near: [0; 3],
             far: [0; 3],
             per_t: s.per_t,
@@ -106,40 +105,14 @@ impl Slab {
             let i = 1.0 / s.u[k];
             let pad = s.delta * i.abs();
             let oi = s.o[k] * i;
-            slab.inv[k] = i;
-            slab.c_near[k] = oi + pad;
-            slab.c_far[k] = oi - pad;
+            r.inv[k] = Vec4::splat(i);
+            r.c_near[k] = Vec4::splat(oi + pad);
+            r.c_far[k] = Vec4::splat(oi - pad);
             cull &= (oi + pad).is_finite() && (oi - pad).is_finite();
-            (slab.near[k], slab.far[k]) = if i >= 0.0 { (k, k + 3) } else { (k + 3, k) };
+            (r.near[k], r.far[k]) = if i >= 0.0 { (k, k + 3) } else { (k + 3, k) };
         }
-        slab.cull = cull;
-        slab
-    }
-}
-
-/// A ray in the form the single ray's slab test uses: its constants over four lanes.
-struct BoxRay {
-    inv: [Vec4; 3],
-    c_near: [Vec4; 3],
-    c_far: [Vec4; 3],
-    near: [usize; 3],
-    far: [usize; 3],
-    per_t: f64,
-    cull: bool,
-}
-
-impl BoxRay {
-    fn new(ray: &Ray64, reach: f32) -> BoxRay {
-        let s = Slab::new(ray, reach);
-        BoxRay {
-            inv: s.inv.map(Vec4::splat),
-            c_near: s.c_near.map(Vec4::splat),
-            c_far: s.c_far.map(Vec4::splat),
-            near: s.near,
-            far: s.far,
-            per_t: s.per_t,
-            cull: s.cull,
-        }
+        r.cull = cull;
+        r
     }
 
     /// The entry `t` of each child box (scaled), and the mask of the children the ray meets
@@ -168,7 +141,7 @@ impl BoxRay {
 }
 
 /// What a leaf visit tells the walk.
-pub(super) enum Visit {
+enum Visit {
     Continue,
     /// A nearer hit at this `t`: boxes beyond it need no visit.
     Limit(f64),
@@ -256,7 +229,7 @@ impl<P: Primitives> Bvh<P> {
                 continue;
             }
             let node = &self.nodes[child as usize];
-            boxes += node.child.iter().filter(|&&c| c != EMPTY).count() as u64;
+            boxes += node.boxes();
             let (t_near, mut mask) = r.test(node, t_min4, Vec4::splat(limit));
             let t_near = t_near.to_array();
             // Push the hit children farthest first, so the nearest is taken next.
