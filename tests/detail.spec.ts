@@ -330,7 +330,8 @@ test('the arrow keys on a focused picture turn the light, not the slide', async 
   await page.keyboard.press('ArrowRight');
   await page.keyboard.press('ArrowUp');
   await expect(page.locator('#app')).toHaveAttribute('data-slide', '131');
+  // The state follows the frames, one key at a time: wait for each key's turn.
   await expect.poll(async () => (await state(root)).light.azimuth_deg).toBeCloseTo(l0.azimuth_deg + 5, 5);
-  expect((await state(root)).light.elevation_deg).toBeCloseTo(l0.elevation_deg + 5, 5);
+  await expect.poll(async () => (await state(root)).light.elevation_deg).toBeCloseTo(l0.elevation_deg + 5, 5);
   expect(problems.list).toEqual([]);
 });
