@@ -316,7 +316,7 @@ try {
 
   // 5. Ray casting: the Stanford bunny under the exact 512×512 primary rays of raydef.json, by
   //    the raycast scene (BVH) with one worker and with the pool's bands on every worker
-  //    (frame = request → pixels back), then three-mesh-bvh's raycastFirst on the same mesh
+  //    (frame = request → pixels back), in turns with three-mesh-bvh's raycastFirst on the same mesh
   //    (float32 positions) and the same rays (the definition's float64 formula), both faces.
   if (want('raycast')) {
   const raydef = data('raydef.json');
@@ -324,19 +324,18 @@ try {
   const cast = await page.evaluate(async ({ frames, base, raydef, bunny }) => {
     const engine = window.illum.engine;
     const [w, h] = [raydef.width, raydef.height];
-    async function ours(bands) {
-      const frame = [], core = [];
-      let last = null;
-      for (let i = 0; i < frames + 3; i++) {
-        const t0 = performance.now();
-        last = await engine.render('bench-raycast', 'raycast', {}, w, h, { bands });
-        if (i >= 3) (frame.push(performance.now() - t0), core.push(last.coreMs));
-      }
-      return { frame, core, hits: last.stats.work.hits, tests: last.stats.work.tests, structure: last.stats.structure, bands: last.bands };
+    // The three are measured in turns (a few frames of ours with one worker, as many with
+    // every worker, one frame of the peer's, and again), so that a change in the machine's load
+    // during the run falls on all three alike instead of on whichever ran at that time.
+    const one = { frame: [], core: [] }, all = { frame: [], core: [] };
+    async function ours(into, bands, keep) {
+      const t0 = performance.now();
+      const last = await engine.render('bench-raycast', 'raycast', {}, w, h, { bands });
+      if (keep) (into.frame.push(performance.now() - t0), into.core.push(last.coreMs));
+      Object.assign(into, { hits: last.stats.work.hits, tests: last.stats.work.tests, structure: last.stats.structure, bands: last.bands });
     }
-    const one = await ours(1);
-    const all = await ours('auto');
     const peer = { frame: [], hits: 0, build_ms: null, error: null };
+    let peerFrame = null;
     try {
       const THREE = await import(`${base}three/three.module.js`);
       const { MeshBVH } = await import(`${base}three-mesh-bvh/index.module.js`);
@@ -362,7 +361,7 @@ try {
         }
       }
       const ray = new THREE.Ray(new THREE.Vector3(...c.position), new THREE.Vector3());
-      for (let i = 0; i < Math.max(3, frames / 4) + 1; i++) {
+      peerFrame = (keep) => {
         let hits = 0;
         const t1 = performance.now();
         for (let k = 0; k < w * h; k++) {
@@ -370,11 +369,20 @@ try {
           ray.direction.set(dirs[3 * k], dirs[3 * k + 1], dirs[3 * k + 2]);
           if (bvh.raycastFirst(ray, THREE.DoubleSide)) hits++;
         }
-        if (i >= 1) peer.frame.push(performance.now() - t1);
+        if (keep) peer.frame.push(performance.now() - t1);
         peer.hits = hits;
-      }
+      };
     } catch (e) {
       peer.error = String(e);
+    }
+    // Warm-up: three frames of ours each way and one of the peer's, not kept.
+    for (let i = 0; i < 3; i++) (await ours(one, 1, false), await ours(all, 'auto', false));
+    try { peerFrame?.(false); } catch (e) { peer.error = String(e); peerFrame = null; }
+    const turns = Math.max(3, Math.round(frames / 4));
+    for (let turn = 0; turn < turns; turn++) {
+      for (let i = 0; i < 4; i++) await ours(one, 1, true);
+      for (let i = 0; i < 4; i++) await ours(all, 'auto', true);
+      try { peerFrame?.(true); } catch (e) { peer.error = String(e); peerFrame = null; }
     }
     return { one, all, peer, workers: engine.size };
   }, { frames: Math.max(10, Math.round(FRAMES / 4)), base, raydef, bunny });

@@ -165,17 +165,21 @@ fn raycast(session: &mut Session, p: Raycast, screen: &Screen) -> Result<Rendere
     let mut pixels = Vec::new();
     let mut rays = Vec::new();
     let mut found = Vec::new();
+    // The rays of a column share `s_x`, those of a row `s_y`: each is worked out once.
+    let sx: Vec<f64> = (0..screen.width).map(|col| camera.sx(col)).collect();
     for top in range.clone().step_by(th as usize) {
         pixels.clear();
+        rays.clear();
+        let rows = top..(top + th).min(range.end);
+        let sy: Vec<f64> = rows.clone().map(|row| camera.sy(row)).collect();
         for left in (0..screen.width).step_by(tw as usize) {
-            for row in top..(top + th).min(range.end) {
+            for (row, &sy) in rows.clone().zip(&sy) {
                 for col in left..(left + tw).min(screen.width) {
                     pixels.push((col, row));
+                    rays.push(camera.ray_at(sx[col as usize], sy));
                 }
             }
         }
-        rays.clear();
-        rays.extend(pixels.iter().map(|&(col, row)| camera.ray(col, row)));
         found.clear();
         scene
             .value

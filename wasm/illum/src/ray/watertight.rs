@@ -87,6 +87,7 @@ impl<V: Vector> WatertightRay<V> {
 
     /// A vertex in ray space. Meshes shear each vertex once per ray and reuse it for every
     /// triangle around it.
+    #[inline(always)]
     pub fn shear(&self, p: V) -> Sheared<V::R> {
         let a = p - self.origin;
         let az = a.get(self.kz);
@@ -138,6 +139,10 @@ fn perturbed_sign<R: Real>(p: &Sheared<R>, q: &Sheared<R>) -> R {
 }
 
 /// The test on vertices already in ray space (see the module comment for the rules).
+///
+/// Most rays miss most triangles they are tested against, on the first sign test: that part is
+/// inlined where triangles are tested, and the rest is a call.
+#[inline(always)]
 pub fn intersect_sheared<R: Real>(
     a: Sheared<R>,
     b: Sheared<R>,
@@ -153,6 +158,19 @@ pub fn intersect_sheared<R: Real>(
     if (u < z || v < z || w < z) && (u > z || v > z || w > z) {
         return None;
     }
+    inside_or_on_edges(a, b, c, [u, v, w], t_min, t_max)
+}
+
+/// The rest of [`intersect_sheared`], for edge functions `[u, v, w]` without mixed signs.
+#[inline(never)]
+fn inside_or_on_edges<R: Real>(
+    a: Sheared<R>,
+    b: Sheared<R>,
+    c: Sheared<R>,
+    [u, v, w]: [R; 3],
+    t_min: R,
+    t_max: R,
+) -> Option<TriangleHit<R>> {
     if !(u.is_finite() && v.is_finite() && w.is_finite()) {
         return None;
     }

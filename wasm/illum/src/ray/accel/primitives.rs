@@ -90,6 +90,28 @@ impl ShapeSet {
     }
 }
 
+impl ShapeSet {
+    /// The test of item `k`, shape `s`: out of line, so that the triangles' test stays small
+    /// enough to be inlined into the loops over a leaf.
+    #[inline(never)]
+    fn test_shape(
+        &self,
+        s: u32,
+        ray: &Ray64,
+        k: usize,
+        t_min: f64,
+        t_max: f64,
+        counts: &mut Counts,
+    ) -> Option<Found> {
+        self.shapes[s as usize]
+            .intersect_counted(ray, t_min, t_max, counts)
+            .map(|mut h| {
+                h.object = (self.keys[k] >> 32) as u32;
+                Found::Hit(h)
+            })
+    }
+}
+
 impl Primitives for ShapeSet {
     type Prepared = WatertightRay<DVec3>;
 
@@ -108,7 +130,7 @@ impl Primitives for ShapeSet {
         WatertightRay::new(ray)
     }
 
-    #[inline]
+    #[inline(always)]
     fn test(
         &self,
         w: &WatertightRay<DVec3>,
@@ -133,12 +155,7 @@ impl Primitives for ShapeSet {
                 }
                 .map(Found::Triangle)
             }
-            Item::Shape(s) => self.shapes[*s as usize]
-                .intersect_counted(ray, t_min, t_max, counts)
-                .map(|mut h| {
-                    h.object = (self.keys[k] >> 32) as u32;
-                    Found::Hit(h)
-                }),
+            Item::Shape(s) => self.test_shape(*s, ray, k, t_min, t_max, counts),
         }
     }
 

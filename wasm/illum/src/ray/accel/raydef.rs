@@ -132,9 +132,23 @@ pub struct PrimaryRays {
 impl PrimaryRays {
     /// The ray through pixel `(col, row)`, row 0 at the top.
     pub fn ray(&self, col: u32, row: u32) -> Ray64 {
+        self.ray_at(self.sx(col), self.sy(row))
+    }
+
+    /// The screen offset `s_x` of column `col` (a column's rays share it: a caller casting
+    /// many rows works it out once per column).
+    pub fn sx(&self, col: u32) -> f64 {
         let (w, h, t) = (self.w, self.h, self.t);
-        let sx = (2.0 * (col as f64 + 0.5) / w - 1.0) * t * (w / h);
-        let sy = (1.0 - 2.0 * (row as f64 + 0.5) / h) * t;
+        (2.0 * (col as f64 + 0.5) / w - 1.0) * t * (w / h)
+    }
+
+    /// The screen offset `s_y` of row `row`.
+    pub fn sy(&self, row: u32) -> f64 {
+        (1.0 - 2.0 * (row as f64 + 0.5) / self.h) * self.t
+    }
+
+    /// The ray at screen offsets `(s_x, s_y)`: `normalize(f + s_x·r + s_y·u)`.
+    pub fn ray_at(&self, sx: f64, sy: f64) -> Ray64 {
         let d = normalize([0, 1, 2].map(|i| self.f[i] + sx * self.r[i] + sy * self.u[i]));
         Ray64 {
             origin: DVec3::from_array(self.position),

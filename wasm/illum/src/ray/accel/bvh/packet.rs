@@ -56,6 +56,10 @@ type LeafT = [Vec4; GROUPS];
 pub struct Stack {
     boxes: Vec<Entry>,
     leaf_t: Vec<LeafT>,
+    /// The rays' entry into each child of the node at hand, kept here rather than 512 bytes
+    /// filled afresh at every node. A group no ray of the packet is active in keeps stale
+    /// values, which the rays' masks never read.
+    times: [LeafT; 4],
 }
 
 /// The packet's slab-test constants, lane by lane.
@@ -283,12 +287,14 @@ impl<P: Primitives> Bvh<P> {
             one_by_one(self, &rays[..n], t_min, t_max, counts, out);
             return;
         };
-        let queries: [Query<P>; PACKET] =
-            std::array::from_fn(|i| Query::new(&self.prims, ray(i), t_min, t_max));
+        // A ray's primitive-test constants are prepared when it first reaches a leaf: a ray
+        // of the packet that enters none needs none.
+        let mut queries: [Option<Query<P>>; PACKET] = std::array::from_fn(|_| None);
         let mut best: [Option<Best>; PACKET] = [None; PACKET];
         let Stack {
             boxes: stack,
             leaf_t,
+            times,
         } = stack;
         stack.clear();
         leaf_t.clear();
@@ -308,8 +314,10 @@ impl<P: Primitives> Bvh<P> {
                     let i = m.trailing_zeros() as usize;
                     m &= m - 1;
                     let before = best[i].map(|b| b.t);
+                    let query = queries[i]
+                        .get_or_insert_with(|| Query::new(&self.prims, ray(i), t_min, t_max));
                     for k in leaf.clone() {
-                        queries[i].consider(k, &mut best[i], counts);
+                        query.consider(k, &mut best[i], counts);
                     }
                     if let Some(b) = best[i] {
                         if Some(b.t) != before {
@@ -330,7 +338,6 @@ impl<P: Primitives> Bvh<P> {
             // The children some ray enters, pushed farthest first (by the bound of their
             // entry), so that the nearest is taken next.
             let mut kids = [(0.0f32, e, 0usize); 4];
-            let mut times = [[Vec4::INFINITY; GROUPS]; 4];
             let mut found = 0;
             while may != 0 {
                 let c = may.trailing_zeros() as usize;
@@ -372,6 +379,7 @@ impl<P: Primitives> Bvh<P> {
             }
         }
         counts.node_box += tests;
-        out.extend((0..n).map(|i| queries[i].hit(best[i])));
+        // A ray with a hit reached a leaf, so its query is there.
+        out.extend((0..n).map(|i| queries[i].as_ref().and_then(|q| q.hit(best[i]))));
     }
 }
