@@ -3,7 +3,9 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh --browser
-step() { echo; echo "== $*"; }
+# Each step prints how long the one before it took, so a slow CI run shows where its time went.
+last=0
+step() { echo "   ($((SECONDS - last)) s)"; last=$SECONDS; echo; echo "== $*"; }
 
 step "slides"
 python3 scripts/slides_check.py
@@ -26,3 +28,4 @@ npx vite build --config vite.single.config.ts --logLevel warn
 node scripts/single-csp.mjs dist-single/index.html
 step "playwright"
 npx playwright test
+step "done, $SECONDS s in all"

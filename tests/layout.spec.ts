@@ -1,12 +1,9 @@
-// Every slide with its widgets fits a 1280×720 screen without scrolling, and on a phone in
-// portrait (360×640) nothing scrolls sideways.
+// On a phone in portrait (360×640) nothing scrolls sideways on any slide. (That every slide fits
+// a 1280×720 screen without scrolling is checked by widgets.spec, on its visit of each slide.)
 
 import { test, expect, slides } from './fixtures';
 
-for (const [width, height] of [
-  [1280, 720],
-  [360, 640],
-] as const) {
+for (const [width, height] of [[360, 640]] as const) {
   test(`every slide fits at ${width}×${height}`, async ({ browser }) => {
     test.setTimeout(300_000);
     const page = await browser.newPage({ viewport: { width, height } });

@@ -1,10 +1,17 @@
 import { test, expect, slides, atSlide, distinctColours, canvasHash } from './fixtures';
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+
+const axe = readFileSync(fileURLToPath(new URL('../node_modules/axe-core/axe.min.js', import.meta.url)), 'utf8');
 
 const W = '[data-widget=lambert-sphere]';
 const IMG = `${W} canvas[data-role=image]`;
 
 for (const s of slides.filter((s) => s.widgets.length > 0)) {
-  test(`slide ${s.n} (${s.title}): every widget becomes ready with a non-constant canvas`, async ({ page, problems }) => {
+  // One visit of each slide checks three things: its widgets (ready, a real picture), that it
+  // fits the 1280×720 screen without scrolling, and that axe-core finds no serious or critical
+  // accessibility violation on it, widgets included. (The phone's 360×640 is in layout.spec.)
+  test(`slide ${s.n} (${s.title}): every widget becomes ready with a non-constant canvas; it fits 1280×720; axe finds nothing serious`, async ({ page, problems }) => {
     await page.goto(`./#/${s.n}`);
     await atSlide(page, s.n);
     for (const id of s.widgets) {
@@ -23,6 +30,24 @@ for (const s of slides.filter((s) => s.widgets.length > 0)) {
       for (let k = 0; k < canvases.length; k++) most = Math.max(most, await distinctColours(page, `[data-widget="${id}"] canvas >> nth=${k}`));
       expect(most).toBeGreaterThan(16);
     }
+    // The fit runs on the next frames after the widgets change size (a plot or a status line
+    // may arrive after the ready signal), so the page gets a few seconds to settle.
+    const size = () => page.evaluate(() => ({ w: document.documentElement.scrollWidth, h: document.documentElement.scrollHeight }));
+    const over = (m: { w: number; h: number }) => m.w > 1281 || m.h > 721;
+    let m = await size();
+    for (let k = 0; k < 30 && over(m); k++) {
+      await page.waitForTimeout(100);
+      m = await size();
+    }
+    expect(over(m), `the page is ${m.w}×${m.h}, more than the 1280×720 screen`).toBe(false);
+    await page.evaluate(axe);
+    const violations = await page.evaluate(async () => {
+      const r = await (window as any).axe.run(document, { resultTypes: ['violations'] });
+      return r.violations
+        .filter((v: any) => v.impact === 'serious' || v.impact === 'critical')
+        .map((v: any) => `${v.id} (${v.impact}) at ${v.nodes.map((n: any) => n.target.join(' ')).slice(0, 3).join('; ')}`);
+    });
+    expect(violations).toEqual([]);
     expect(problems.list).toEqual([]);
   });
 }

@@ -1,4 +1,4 @@
-// Generated from the Rust types of the core by `cargo test -p illum --test generated`
+// Generated from the Rust types of the core by `cargo test -p illum --test suite generated`
 // (ILLUM_WRITE_GENERATED=1 to rewrite). Do not edit: change the Rust type instead.
 
 export type Kind = { "kind": "number", min: number, max: number, exclusive_min?: boolean, } | { "kind": "integer", min: number, max: number, } | { "kind": "boolean" } | { "kind": "choice", options: Array<string>, } | { "kind": "text", max_len: number, } | { "kind": "vector", len: number, min: number, max: number, nonzero?: boolean, } | { "kind": "colour", min: number, max: number, } | { "kind": "numbers", max_len: number, min: number, max: number, integer?: boolean, } | { "kind": "object", fields: Array<Field>, } | { "kind": "list", item: Kind, max_len: number, } | { "kind": "map", value: Kind, max_len: number, } | { "kind": "tagged", tag: string, variants: Array<Variant>, } | { "kind": "optional", inner: Kind, };

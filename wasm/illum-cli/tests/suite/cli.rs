@@ -1,26 +1,7 @@
 //! The CLI's contract: `--json` prints exactly one JSON object; bad input exits 2 with one line.
 
+use crate::run::{illum, one_json};
 use std::process::Command;
-
-fn illum(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_illum"))
-        .args(args)
-        .output()
-        .expect("run illum")
-}
-
-fn one_json_object(out: &std::process::Output) -> serde_json::Value {
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8(out.stdout.clone()).unwrap();
-    assert_eq!(text.trim().lines().count(), 1, "{text}");
-    let v: serde_json::Value = serde_json::from_str(text.trim()).unwrap();
-    assert!(v.is_object());
-    v
-}
 
 #[test]
 fn render_writes_a_png_and_reports_json() {
@@ -40,7 +21,7 @@ fn render_writes_a_png_and_reports_json() {
         f,
         "--json",
     ]);
-    let v = one_json_object(&out);
+    let v = one_json(&out);
     assert_eq!(v["width"], 40);
     assert_eq!(v["height"], 30);
     let bytes = std::fs::read(&file).unwrap();
@@ -49,7 +30,7 @@ fn render_writes_a_png_and_reports_json() {
 
 #[test]
 fn report_lists_the_supersampling_curve() {
-    let v = one_json_object(&illum(&["report", "--json", "--only", "lambert"]));
+    let v = one_json(&illum(&["report", "--json", "--only", "lambert"]));
     let e = &v["experiments"][0];
     assert_eq!(e["name"], "lambert-supersampling");
     let points = e["points"].as_array().unwrap();
@@ -129,7 +110,7 @@ fn temp_dir(name: &str) -> std::path::PathBuf {
 
 #[test]
 fn catalog_lists_every_entry_with_its_defaults() {
-    let v = one_json_object(&illum(&["catalog", "--json"]));
+    let v = one_json(&illum(&["catalog", "--json"]));
     let names = |k: &str| -> Vec<String> {
         v[k].as_array()
             .unwrap()
@@ -162,11 +143,11 @@ fn catalog_lists_every_entry_with_its_defaults() {
 
 #[test]
 fn every_trace_reproduces_from_the_shell() {
-    let v = one_json_object(&illum(&["trace", "--name", "gouraud", "--json"]));
+    let v = one_json(&illum(&["trace", "--name", "gouraud", "--json"]));
     assert_eq!(v["name"], "gouraud");
     assert!(v["trace"]["pixels"].as_array().unwrap().len() > 10);
     let p = r#"{"scene": {"mesh": "cylinder", "tessellation": 6}, "width": 64, "height": 48, "row": 24}"#;
-    let v = one_json_object(&illum(&[
+    let v = one_json(&illum(&[
         "trace",
         "--name",
         "scanline-profile",
@@ -183,7 +164,7 @@ fn render_takes_every_catalog_scene_and_scene_files() {
     let dir = temp_dir("render");
     // A scene with several images writes them all.
     let out = dir.join("compare.png");
-    let v = one_json_object(&illum(&[
+    let v = one_json(&illum(&[
         "render",
         "--scene",
         "shading-compare",
@@ -209,7 +190,7 @@ fn render_takes_every_catalog_scene_and_scene_files() {
     )
     .unwrap();
     let png = dir.join("scene.png");
-    let v = one_json_object(&illum(&[
+    let v = one_json(&illum(&[
         "render",
         "--scene",
         file.to_str().unwrap(),

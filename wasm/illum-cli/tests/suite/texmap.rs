@@ -3,8 +3,7 @@
 
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_3, FRAC_PI_4};
 
-mod texture_support;
-use texture_support::{json, refused};
+use crate::run::{json, refused};
 
 fn cyl(extra: &[&str]) -> Vec<String> {
     [

@@ -4,9 +4,7 @@
 use illum::texture::{decode, decode_luminance, decode_with_limits, DecodeLimits};
 use image::{codecs, ExtendedColorType, ImageEncoder};
 
-#[path = "texture_png_crafted.rs"]
-mod crafted;
-use crafted::png_claiming;
+use crate::texture_png_crafted::png_claiming;
 
 fn png_gray(w: u32, h: u32, pixels: &[u8]) -> Vec<u8> {
     let mut out = Vec::new();

@@ -12,7 +12,7 @@ use illum::geometry::{
 /// The teapot data, read here independently of the core's loader.
 fn data() -> (Vec<[usize; 16]>, Vec<DVec3>) {
     let v: serde_json::Value =
-        serde_json::from_str(include_str!("../data/utah-teapot.json")).unwrap();
+        serde_json::from_str(include_str!("../../data/utah-teapot.json")).unwrap();
     let patches = v["patches"]
         .as_array()
         .unwrap()

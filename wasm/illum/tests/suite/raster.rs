@@ -2,15 +2,15 @@
 //! independent edge-function oracle), Gouraud intensities (against the barycentric interpolant),
 //! the incremental form's drift bound, step traces, the 3D renderer and its degenerate inputs.
 
+use crate::common;
+use common::{grey, render, Model};
 use glam::{DVec2, Vec3};
 use illum::geometry::{uv_sphere, Mesh};
-use illum::raster::gouraud::{self, Evaluation, Vertex};
-use illum::raster::scanline::for_each_span;
-mod common;
-use common::{grey, render, Model};
 use illum::image::Rows;
 use illum::light::Light;
 use illum::measure::compare::compare_frames;
+use illum::raster::gouraud::{self, Evaluation, Vertex};
+use illum::raster::scanline::for_each_span;
 use illum::raster::{Camera, Frame, Options, Shading};
 use illum::scene::polygon::{MeshKind, PolygonScene as Params};
 use illum::shading::{Lighting, Material, Passes, Rgb, Specular};

@@ -1,31 +1,13 @@
 //! `illum formfactor`: one JSON object with the form factor against Howell's closed form;
 //! bad patches exit 2 with one line.
 
-use std::process::Command;
-
-fn illum(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_illum"))
-        .args(args)
-        .output()
-        .expect("run illum")
-}
-
-fn json(out: &std::process::Output) -> serde_json::Value {
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8(out.stdout.clone()).unwrap();
-    assert_eq!(text.trim().lines().count(), 1);
-    serde_json::from_str(text.trim()).unwrap()
-}
+use crate::run::{illum, one_json};
 
 #[test]
 fn unit_cube_faces_by_every_method() {
     // Opposite faces of a unit cube: 0.199825 (Howell C-11).
     let (from, to) = ("0,0,0;1,0,0;0,1,0", "0,0,1;0,1,0;1,0,0");
-    let a = json(&illum(&[
+    let a = one_json(&illum(&[
         "formfactor",
         "--from",
         from,
@@ -37,7 +19,7 @@ fn unit_cube_faces_by_every_method() {
     ]));
     assert!((a["form_factor"].as_f64().unwrap() - 0.199825).abs() < 1e-6);
     assert!(a["seconds"].as_f64().unwrap() >= 0.0);
-    let h = json(&illum(&[
+    let h = one_json(&illum(&[
         "formfactor",
         "--from",
         from,
@@ -55,7 +37,7 @@ fn unit_cube_faces_by_every_method() {
         (h["form_factor"].as_f64().unwrap() - 0.199825).abs() < 2e-3,
         "{h}"
     );
-    let m = json(&illum(&[
+    let m = one_json(&illum(&[
         "formfactor",
         "--from",
         from,

@@ -2,24 +2,14 @@
 //! the Brewster angle, n_s from 0 to 10⁶ on the highlight scene, and zero-length vectors in a
 //! scene file, each an error naming its field.
 
-use std::process::Command;
-
-fn run(args: &[&str]) -> (Option<i32>, serde_json::Value, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_illum"))
-        .args(args)
-        .output()
-        .expect("run illum");
-    let stdout = String::from_utf8(out.stdout).unwrap();
-    let v = serde_json::from_str(stdout.trim()).unwrap_or(serde_json::Value::Null);
-    (out.status.code(), v, String::from_utf8(out.stderr).unwrap())
-}
+use crate::run::outcome;
 
 #[test]
 fn the_diffuse_term_goes_to_zero_from_both_sides_of_grazing_light() {
     let mut last = f64::INFINITY;
     for z in ["1e-3", "1e-6", "1e-9", "0", "-1e-9", "-1e-3"] {
         let light = format!("1,0,{z}");
-        let (code, j, err) = run(&[
+        let (code, j, err) = outcome(&[
             "shade", "--normal", "0,0,1", "--light", &light, "--view", "0,0,1", "--kd", "1",
             "--ks", "0.5", "--json",
         ]);
@@ -43,7 +33,7 @@ fn at_the_brewster_angle_only_the_s_polarized_part_is_reflected() {
     let n = 1.5f64;
     let b = n.atan();
     let deg = b.to_degrees().to_string();
-    let (code, j, err) = run(&[
+    let (code, j, err) = outcome(&[
         "fresnel", "--n1", "1", "--n2", "1.5", "--angle", &deg, "--json",
     ]);
     assert_eq!(code, Some(0), "{err}");
@@ -63,7 +53,7 @@ fn the_highlight_scene_renders_every_exponent_from_zero_to_a_million() {
     let mut last = u64::MAX;
     for ns in ["0", "1", "30", "1000", "1e6"] {
         let params = format!(r#"{{"shiny_ns": {ns}}}"#);
-        let (code, j, err) = run(&[
+        let (code, j, err) = outcome(&[
             "render",
             "--scene",
             "highlight",
@@ -85,7 +75,7 @@ fn the_highlight_scene_renders_every_exponent_from_zero_to_a_million() {
         last = area;
         assert_eq!(j["images"].as_array().unwrap().len(), 2);
     }
-    let (code, _, err) = run(&[
+    let (code, _, err) = outcome(&[
         "render",
         "--scene",
         "highlight",
@@ -132,7 +122,7 @@ fn zero_length_vectors_in_a_scene_file_name_their_field() {
     for (k, (scene, want)) in cases.iter().enumerate() {
         let file = dir.join(format!("s{k}.json"));
         std::fs::write(&file, scene).unwrap();
-        let (code, _, err) = run(&[
+        let (code, _, err) = outcome(&[
             "render",
             "--scene",
             file.to_str().unwrap(),
@@ -154,7 +144,7 @@ fn render_json_lists_the_passes_the_plan_left_out() {
         let file = dir.join("scene.json");
         std::fs::write(&file, scene).unwrap();
         let out = dir.join("plan.png");
-        let (code, j, err) = run(&[
+        let (code, j, err) = outcome(&[
             "render",
             "--scene",
             file.to_str().unwrap(),

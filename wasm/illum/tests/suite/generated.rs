@@ -1,7 +1,7 @@
 //! The front end's copy of the core's types and catalog is generated from the Rust types, never
 //! written by hand: this test renders the TypeScript declarations (ts-rs) and the catalog listing
 //! and fails when the files checked in under `web/src/engine/generated/` differ.
-//! `ILLUM_WRITE_GENERATED=1 cargo test -p illum --test generated` rewrites them.
+//! `ILLUM_WRITE_GENERATED=1 cargo test -p illum --test suite generated` rewrites them.
 
 use illum::catalog::{self, catalog};
 use illum::raster::{gouraud, phong, profile};
@@ -180,7 +180,7 @@ fn typescript() -> String {
     let mut seen = std::collections::HashSet::new();
     parts.retain(|p| seen.insert(p.clone()));
     let mut out = String::from(
-        "// Generated from the Rust types of the core by `cargo test -p illum --test generated`\n\
+        "// Generated from the Rust types of the core by `cargo test -p illum --test suite generated`\n\
          // (ILLUM_WRITE_GENERATED=1 to rewrite). Do not edit: change the Rust type instead.\n\n",
     );
     for p in parts {
@@ -208,7 +208,7 @@ fn check(name: &str, want: String) {
     let have = std::fs::read_to_string(&path).unwrap_or_default();
     assert!(
         have == want,
-        "{} is not current: run `ILLUM_WRITE_GENERATED=1 cargo test -p illum --test generated` in wasm/",
+        "{} is not current: run `ILLUM_WRITE_GENERATED=1 cargo test -p illum --test suite generated` in wasm/",
         path.display()
     );
 }

@@ -1,10 +1,9 @@
 //! `illum texfilter`: one JSON object with exactly `rmse`, `seconds`, `build_seconds`; the RMSE
 //! against values derived here in closed form; bad input exits 2 with one line.
 
-mod texture_support;
-use texture_support::{json, refused};
+use crate::run::{json, refused};
 
-#[path = "../../illum/tests/texture_png_crafted.rs"]
+#[path = "../../../illum/tests/suite/texture_png_crafted.rs"]
 mod crafted;
 
 /// The RMSE of nearest sampling on the default checkerboard (squares of 4, repeating) at an

@@ -3,18 +3,11 @@
 //! 110,668 hit (the count its README publishes); every `--accel` structure against brute force,
 //! `illum raydef` and `illum raybench`.
 
+use crate::run::illum;
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
 const DATA: &str = "/work/shared/data";
-
-fn illum(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_illum"))
-        .args(args)
-        .output()
-        .expect("run illum")
-}
 
 /// A fresh file in this test's temporary folder.
 fn temp(name: &str, contents: &str) -> PathBuf {

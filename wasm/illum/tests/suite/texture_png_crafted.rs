@@ -1,5 +1,6 @@
-//! Crafted PNG files for the image-limit tests of the core and the CLI (included by both with
-//! `#[path]`): a header that claims any size, with correct checksums, and no pixels behind it.
+//! Crafted PNG files for the image-limit tests of the core and the CLI (a module of the core's
+//! test suite, included by the CLI's with `#[path]`): a header that claims any size, with
+//! correct checksums, and no pixels behind it.
 
 /// CRC-32 (IEEE 802.3, as PNG chunks use it), bit by bit — independent of any PNG library.
 pub fn crc32(bytes: &[u8]) -> u32 {

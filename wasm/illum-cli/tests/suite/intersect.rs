@@ -1,14 +1,7 @@
 //! `illum intersect sphere`: both roots in the named precision against closed forms, the
 //! documented `t` of a miss, and one-line errors with exit status 2.
 
-use std::process::Command;
-
-fn illum(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_illum"))
-        .args(args)
-        .output()
-        .expect("run illum")
-}
+use crate::run::illum;
 
 fn sphere(
     center: &str,

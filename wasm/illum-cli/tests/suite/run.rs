@@ -1,4 +1,4 @@
-//! Helpers shared by the CLI tests of the texture subcommands (`texfilter`, `texmap`).
+//! Running the `illum` binary, for every test of the suite.
 
 use std::process::Command;
 
@@ -13,16 +13,30 @@ pub fn illum(args: &[&str]) -> std::process::Output {
 /// Runs `illum` expecting success and exactly one JSON object on stdout.
 pub fn json(args: &[&str]) -> serde_json::Value {
     let out = illum(args);
+    assert!(out.status.success(), "{args:?}");
+    one_json(&out)
+}
+
+/// The one JSON object a successful run printed.
+pub fn one_json(out: &std::process::Output) -> serde_json::Value {
     assert!(
         out.status.success(),
-        "{args:?}: {}",
+        "{}",
         String::from_utf8_lossy(&out.stderr)
     );
-    let text = String::from_utf8(out.stdout).unwrap();
+    let text = String::from_utf8(out.stdout.clone()).unwrap();
     assert_eq!(text.trim().lines().count(), 1, "{text}");
     let v: serde_json::Value = serde_json::from_str(text.trim()).unwrap();
     assert!(v.is_object());
     v
+}
+
+/// Runs `illum`: its exit status, what it printed as JSON (null if not JSON) and its stderr.
+pub fn outcome(args: &[&str]) -> (Option<i32>, serde_json::Value, String) {
+    let out = illum(args);
+    let stdout = String::from_utf8(out.stdout).unwrap();
+    let v = serde_json::from_str(stdout.trim()).unwrap_or(serde_json::Value::Null);
+    (out.status.code(), v, String::from_utf8(out.stderr).unwrap())
 }
 
 /// Runs `illum` expecting exit status 2, nothing on stdout and one line on stderr; returns it.

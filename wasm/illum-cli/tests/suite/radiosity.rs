@@ -1,30 +1,12 @@
 //! `illum radiosity`: the furnace's exact B = E/(1 − ρ), the Cornell box per surface, singular
 //! systems exit 2, running out of iterations is `"converged": false`.
 
-use std::process::Command;
-
-fn illum(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_illum"))
-        .args(args)
-        .output()
-        .expect("run illum")
-}
-
-fn json(out: &std::process::Output) -> serde_json::Value {
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let text = String::from_utf8(out.stdout.clone()).unwrap();
-    assert_eq!(text.trim().lines().count(), 1);
-    serde_json::from_str(text.trim()).unwrap()
-}
+use crate::run::{illum, one_json};
 
 #[test]
 fn furnace_is_e_over_one_minus_rho() {
     for solver in ["direct", "jacobi", "gauss-seidel", "progressive"] {
-        let v = json(&illum(&[
+        let v = one_json(&illum(&[
             "radiosity",
             "--scene",
             "furnace",
@@ -51,7 +33,7 @@ fn furnace_is_e_over_one_minus_rho() {
 
 #[test]
 fn cornell_per_surface_and_bounces() {
-    let v = json(&illum(&[
+    let v = one_json(&illum(&[
         "radiosity",
         "--scene",
         "cornell",
@@ -85,7 +67,7 @@ fn cornell_per_surface_and_bounces() {
             > 5.0 * s["left"]["radiosity"][1].as_f64().unwrap()
     );
     // Zero bounces: only the light shines.
-    let z = json(&illum(&[
+    let z = one_json(&illum(&[
         "radiosity",
         "--solver",
         "jacobi",
@@ -117,7 +99,7 @@ fn singular_and_non_converged() {
         err.contains("singular") && err.trim().lines().count() == 1,
         "{err}"
     );
-    let v = json(&illum(&[
+    let v = one_json(&illum(&[
         "radiosity",
         "--scene",
         "furnace",

@@ -3,7 +3,7 @@
 //! while Phong and the exact-normal reference find it. Expected values are derived here from the
 //! geometry, independently of the renderer.
 
-mod common;
+use crate::common;
 use common::{render, Model};
 use glam::Vec3;
 use illum::geometry::uv_sphere;

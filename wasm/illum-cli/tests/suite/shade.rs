@@ -1,16 +1,6 @@
 //! `illum shade` and `illum fresnel` against values derived here by hand.
 
-use std::process::Command;
-
-fn run(args: &[&str]) -> (Option<i32>, serde_json::Value, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_illum"))
-        .args(args)
-        .output()
-        .expect("run illum");
-    let stdout = String::from_utf8(out.stdout).unwrap();
-    let v = serde_json::from_str(stdout.trim()).unwrap_or(serde_json::Value::Null);
-    (out.status.code(), v, String::from_utf8(out.stderr).unwrap())
-}
+use crate::run::outcome;
 
 fn num(v: &serde_json::Value, k: &str) -> f64 {
     v[k].as_f64().unwrap()
@@ -23,7 +13,7 @@ fn shade_by_hand() {
     let l = format!("{},0,0.5", 3f64.sqrt() / 2.0);
     let v = format!("{},0,1.5", -3f64.sqrt() * 1.5);
     for model in ["phong", "blinn"] {
-        let (code, j, err) = run(&[
+        let (code, j, err) = outcome(&[
             "shade", "--model", model, "--normal", "0,0,3", "--light", &l, "--view", &v, "--ka",
             "0.2", "--ia", "0.5", "--kd", "0.6", "--ks", "0.3", "--ns", "50", "--il", "2",
             "--json",
@@ -42,7 +32,7 @@ fn shade_by_hand() {
         30f64.to_radians().cos()
     );
     let spec = |model: &str| {
-        let (_, j, _) = run(&[
+        let (_, j, _) = outcome(&[
             "shade", "--model", model, "--normal", "0,0,1", "--light", &l, "--view", &v, "--ks",
             "1", "--ns", "10", "--kd", "0", "--ka", "0", "--json",
         ]);
@@ -55,18 +45,18 @@ fn shade_by_hand() {
 #[test]
 fn shade_degenerate_cases() {
     // Light behind the surface (L = −N): unlit, ambient only.
-    let (_, j, _) = run(&[
+    let (_, j, _) = outcome(&[
         "shade", "--normal", "0,0,1", "--light", "0,0,-1", "--view", "0,0,1", "--json",
     ]);
     assert_eq!((num(&j, "diffuse"), num(&j, "specular")), (0.0, 0.0));
     assert!((num(&j, "intensity") - 0.1).abs() < 1e-15);
     // Grazing light: N·L = 0, unlit.
-    let (_, j, _) = run(&[
+    let (_, j, _) = outcome(&[
         "shade", "--normal", "0,0,1", "--light", "1,0,0", "--view", "0,0,1", "--json",
     ]);
     assert_eq!(num(&j, "diffuse"), 0.0);
     // V = −L: no halfway vector, a finite answer.
-    let (code, j, _) = run(&[
+    let (code, j, _) = outcome(&[
         "shade", "--model", "blinn", "--normal", "0,0,1", "--light", "0,1,1", "--view", "0,-1,-1",
         "--json",
     ]);
@@ -74,7 +64,7 @@ fn shade_degenerate_cases() {
     assert!(num(&j, "intensity").is_finite());
     // A huge exponent and exponent 0 are finite.
     for ns in ["0", "1000000"] {
-        let (code, j, _) = run(&[
+        let (code, j, _) = outcome(&[
             "shade", "--normal", "0,0,1", "--light", "0,1,1", "--view", "0,-1,1", "--ns", ns,
             "--json",
         ]);
@@ -92,7 +82,7 @@ fn shade_degenerate_cases() {
             "shade", "--normal", "1,2", "--light", "0,0,1", "--view", "0,0,1",
         ],
     ] {
-        let (code, _, err) = run(&bad);
+        let (code, _, err) = outcome(&bad);
         assert_eq!(code, Some(2), "{bad:?}");
         assert_eq!(err.trim().lines().count(), 1, "{err}");
     }
@@ -112,7 +102,7 @@ fn fresnel_by_hand() {
         let mut all = vec!["fresnel"];
         all.extend_from_slice(args);
         all.push("--json");
-        let (code, j, err) = run(&all);
+        let (code, j, err) = outcome(&all);
         assert_eq!(code, Some(0), "{err}");
         (num(&j, "exact"), num(&j, "schlick"))
     };
@@ -154,7 +144,7 @@ fn fresnel_by_hand() {
         ],
         vec!["fresnel", "--n1", "nan", "--n2", "1.5", "--angle", "10"],
     ] {
-        let (code, _, err) = run(&bad);
+        let (code, _, err) = outcome(&bad);
         assert_eq!(code, Some(2), "{bad:?}");
         assert_eq!(err.trim().lines().count(), 1);
     }
