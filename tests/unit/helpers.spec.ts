@@ -76,6 +76,21 @@ test('learning from successive frames balances the bands of a frame whose true w
   expect(Math.abs(times[0].ms - times[1].ms) / (times[0].ms + times[1].ms)).toBeLessThan(0.05);
 });
 
+test('a band the machine slowed once moves the next cut half the way, in ratio', () => {
+  // Uniform work, learnt as 256 per band of 256 rows; then band 0 takes twice as long once. Its
+  // rows are scaled by √2, not 2: the cut y halves the estimate where y·√2 = (256·√2 + 256)/2,
+  // y = 128·(1 + 1/√2) ≈ 218.5 (the 2 % floor moves it by under a row). Scaled in full, y·2 =
+  // (512 + 256)/2 gives 192, and in the next frame the other band has 320 rows: 1.25 times the
+  // balanced time, against 293.5/256 ≈ 1.15.
+  const rows = (n: number) => Float64Array.from({ length: n }, () => 1);
+  const work = learnRows(512, rows(512), [
+    { band: [0, 256], ms: 512 },
+    { band: [256, 512], ms: 256 },
+  ]);
+  const [first] = balancedRows(512, 2, work);
+  expect(Math.abs(first[1] - 128 * (1 + 1 / Math.SQRT2))).toBeLessThanOrEqual(2);
+});
+
 test('band stats: work and cache counts add up, everything else is the first band’s', () => {
   const a = { shading: 'phong', triangles: 10, work: { fragments: 3, depth_rejected: 1 }, cache: { built: 1, reused: 0 }, skipped: [{ pass: 'x', reason: 'y' }] };
   const b = { shading: 'phong', triangles: 10, work: { fragments: 4, depth_rejected: 0 }, cache: { built: 0, reused: 1 }, skipped: [{ pass: 'x', reason: 'y' }] };

@@ -37,9 +37,14 @@ export interface BandTime {
 }
 
 /** The work per row of a frame, learnt from the times its bands took: each band's rows are scaled
- * so that they add up to the band's time, keeping the shape within the band that earlier splits
- * taught (rows never measured apart are spread evenly). `prior` is the estimate so far (for the
- * same height), or undefined. */
+ * towards the band's time, keeping the shape within the band that earlier splits taught (rows
+ * never measured apart are spread evenly). `prior` is the estimate so far (for the same height),
+ * or undefined.
+ *
+ * Rows already estimated move half the way, in ratio: by `√(ms/sum)`, not `ms/sum`. A band that
+ * the machine slowed once (another process, a collection) would otherwise hand its rows to the
+ * other worker in full, whose band then took that much longer in the next frame, and so on: the
+ * noise of one frame became the imbalance of the next. */
 export function learnRows(height: number, prior: Float64Array | undefined, times: BandTime[]): Float64Array {
   const work = prior && prior.length === height ? Float64Array.from(prior) : new Float64Array(height);
   for (const { band, ms } of times) {
@@ -47,8 +52,10 @@ export function learnRows(height: number, prior: Float64Array | undefined, times
     if (!(b > a) || !Number.isFinite(ms) || ms < 0) continue;
     let sum = 0;
     for (let y = a; y < b; y++) sum += work[y];
-    if (sum > 0 && Number.isFinite(sum)) for (let y = a; y < b; y++) work[y] *= ms / sum;
-    else work.fill(ms / (b - a), a, b);
+    if (sum > 0 && Number.isFinite(sum)) {
+      const scale = Math.sqrt(ms / sum);
+      for (let y = a; y < b; y++) work[y] *= scale;
+    } else work.fill(ms / (b - a), a, b);
   }
   return work;
 }
