@@ -11,6 +11,9 @@ export default defineConfig({
   timeout: 60_000,
   expect: { timeout: 15_000 },
   workers: 2,
+  // Tests, not files, are shared out: no spec depends on the order of its tests, and a file of
+  // 133 per-slide tests run by one worker left the other idle for the last five minutes.
+  fullyParallel: true,
   reporter: [['list']],
   retries: 0,
   use: {
