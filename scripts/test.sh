@@ -2,10 +2,17 @@
 # npm test: every check CI runs, in order of cost.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh --browser
 # Each step prints how long the one before it took, so a slow CI run shows where its time went.
 last=0
 step() { echo "   ($((SECONDS - last)) s)"; last=$SECONDS; echo; echo "== $*"; }
+
+# The installs (node modules, the wasm target, wasm-bindgen-cli, chromium) run beside the slide
+# check and the cargo steps, which need none of them: on a fresh machine most of their minutes
+# are downloads and unpacking. The wasm build waits for them.
+setup_log=$(mktemp)
+bash scripts/setup.sh --browser > "$setup_log" 2>&1 &
+setup=$!
+trap 'kill $setup 2>/dev/null || true; rm -f "$setup_log"' EXIT
 
 step "slides"
 python3 scripts/slides_check.py
@@ -16,6 +23,13 @@ step "cargo clippy"
 (cd wasm && cargo clippy --workspace --all-targets -- -D warnings)
 step "cargo test"
 (cd wasm && cargo test --workspace)
+
+step "setup (begun beside the cargo steps)"
+status=0
+wait $setup || status=$?
+cat "$setup_log"
+[ $status = 0 ] || { echo "setup failed ($status)"; exit $status; }
+export PATH="$HOME/.cargo/bin:$PATH"
 
 step "wasm build"
 bash scripts/build-wasm.sh
