@@ -26,7 +26,21 @@ export function crispWhenMagnified(canvas: HTMLCanvasElement) {
   const magnified = canvas.width > 0 && shown > canvas.width * 1.02;
   const want = magnified ? 'pixelated' : '';
   if (canvas.style.imageRendering !== want) canvas.style.imageRendering = want;
+  // The choice holds for the size the canvas is shown at now; a picture put while its figure
+  // was still settling (a caption or a plot arriving, the slide's fit trying zooms) is shown
+  // larger afterwards, so the choice is made again whenever the shown size changes.
+  if (!watched.has(canvas)) {
+    watched.add(canvas);
+    const again = new ResizeObserver(() => crispWhenMagnified(canvas));
+    try {
+      again.observe(canvas, { box: 'device-pixel-content-box' });
+    } catch {
+      again.observe(canvas);
+    }
+  }
 }
+
+const watched = new WeakSet<HTMLCanvasElement>();
 
 /** A context for a canvas drawn in fixed logical units (`width × height`, the units its drawing
  * code and pointer mapping use): the backing store gets at least one pixel per device pixel of
