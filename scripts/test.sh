@@ -29,7 +29,6 @@ status=0
 wait $setup || status=$?
 cat "$setup_log"
 [ $status = 0 ] || { echo "setup failed ($status)"; exit $status; }
-export PATH="$HOME/.cargo/bin:$PATH"
 
 step "wasm build"
 bash scripts/build-wasm.sh

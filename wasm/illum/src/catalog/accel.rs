@@ -167,11 +167,13 @@ fn raycast(session: &mut Session, p: Raycast, screen: &Screen) -> Result<Rendere
     let mut found = Vec::new();
     // The rays of a column share `s_x`, those of a row `s_y`: each is worked out once.
     let sx: Vec<f64> = (0..screen.width).map(|col| camera.sx(col)).collect();
+    let mut sy = Vec::new();
     for top in range.clone().step_by(th as usize) {
         pixels.clear();
         rays.clear();
         let rows = top..(top + th).min(range.end);
-        let sy: Vec<f64> = rows.clone().map(|row| camera.sy(row)).collect();
+        sy.clear();
+        sy.extend(rows.clone().map(|row| camera.sy(row)));
         for left in (0..screen.width).step_by(tw as usize) {
             for (row, &sy) in rows.clone().zip(&sy) {
                 for col in left..(left + tw).min(screen.width) {

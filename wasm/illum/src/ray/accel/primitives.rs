@@ -88,9 +88,7 @@ impl ShapeSet {
             shapes: Vec::new(),
         }
     }
-}
 
-impl ShapeSet {
     /// The test of item `k`, shape `s`: out of line, so that the triangles' test stays small
     /// enough to be inlined into the loops over a leaf.
     #[inline(never)]
