@@ -7,12 +7,13 @@ use crate::run::illum;
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 
-const DATA: &str = "/work/shared/data";
+/// The project's copies of the shared data (unchanged; `wasm/illum/data/README.md` says where
+/// each comes from), found from this crate's folder so that any checkout runs the tests.
+const DATA: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../illum/data");
 
 /// A fresh file in this test's temporary folder.
 fn temp(name: &str, contents: &str) -> PathBuf {
-    let dir = std::env::temp_dir().join(format!("illum-cast-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::run::scratch("illum-cast");
     let p = dir.join(name);
     std::fs::write(&p, contents).unwrap();
     p
@@ -241,8 +242,7 @@ fn json_of(args: &[&str]) -> Value {
 
 #[test]
 fn every_structure_casts_brute_forces_hits() {
-    let dir = std::env::temp_dir().join(format!("illum-accel-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::run::scratch("illum-accel");
     let (scene, rays) = (dir.join("bunny.json"), dir.join("bunny.rays"));
     let (s, r) = (scene.to_str().unwrap(), rays.to_str().unwrap());
     let written = json_of(&["raydef", "--scene", s, "--rays", r, "--json"]);

@@ -5,8 +5,7 @@ use std::process::Command;
 
 #[test]
 fn render_writes_a_png_and_reports_json() {
-    let dir = std::env::temp_dir().join(format!("illum-cli-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::run::scratch("illum-cli");
     let file = dir.join("sphere.png");
     let f = file.to_str().unwrap();
     let out = illum(&[
@@ -103,8 +102,7 @@ fn bad_input_exits_2_with_one_line() {
 }
 
 fn temp_dir(name: &str) -> std::path::PathBuf {
-    let dir = std::env::temp_dir().join(format!("illum-cli-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::run::scratch(&format!("illum-cli-{name}"));
     dir
 }
 

@@ -47,8 +47,7 @@ fn at_the_brewster_angle_only_the_s_polarized_part_is_reflected() {
 
 #[test]
 fn the_highlight_scene_renders_every_exponent_from_zero_to_a_million() {
-    let dir = std::env::temp_dir().join(format!("illum-highlight-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::run::scratch("illum-highlight");
     let out = dir.join("h.png");
     let mut last = u64::MAX;
     for ns in ["0", "1", "30", "1000", "1e6"] {
@@ -95,8 +94,7 @@ fn the_highlight_scene_renders_every_exponent_from_zero_to_a_million() {
 
 #[test]
 fn zero_length_vectors_in_a_scene_file_name_their_field() {
-    let dir = std::env::temp_dir().join(format!("illum-zero-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::run::scratch("illum-zero");
     let cases = [
         (
             r#"{"objects": [{"type": "plane", "point": [0, 0, 0], "normal": [0, 0, 0]}]}"#,
@@ -138,8 +136,7 @@ fn zero_length_vectors_in_a_scene_file_name_their_field() {
 
 #[test]
 fn render_json_lists_the_passes_the_plan_left_out() {
-    let dir = std::env::temp_dir().join(format!("illum-plan-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::run::scratch("illum-plan");
     let render = |scene: &str| {
         let file = dir.join("scene.json");
         std::fs::write(&file, scene).unwrap();

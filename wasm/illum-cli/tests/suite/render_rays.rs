@@ -9,8 +9,7 @@ use std::path::PathBuf;
 use std::process::Command;
 
 fn dir() -> PathBuf {
-    let d = std::env::temp_dir().join(format!("illum-render-rays-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
+    let d = crate::run::scratch("illum-render-rays");
     d
 }
 

@@ -1,6 +1,29 @@
 //! Running the `illum` binary, for every test of the suite.
 
+use std::path::{Path, PathBuf};
 use std::process::Command;
+use std::sync::Once;
+
+/// The folder for the files of the tests named `name`, fresh for this run: under cargo's
+/// scratch folder for integration tests (in the target folder, not the system's temporary
+/// one), in a folder of this process. The first call removes the folders of earlier runs.
+pub fn scratch(name: &str) -> PathBuf {
+    static EARLIER_RUNS_REMOVED: Once = Once::new();
+    let root = Path::new(env!("CARGO_TARGET_TMPDIR"));
+    let mine = format!("illum-cli-tests-{}", std::process::id());
+    EARLIER_RUNS_REMOVED.call_once(|| {
+        for entry in std::fs::read_dir(root).into_iter().flatten().flatten() {
+            let file = entry.file_name();
+            let file = file.to_string_lossy();
+            if file.starts_with("illum-cli-tests-") && file != mine {
+                std::fs::remove_dir_all(entry.path()).ok();
+            }
+        }
+    });
+    let dir = root.join(mine).join(name);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
 
 /// Runs the `illum` binary with `args`.
 pub fn illum(args: &[&str]) -> std::process::Output {

@@ -84,8 +84,7 @@ fn nearest_rmse_matches_the_hand_derivation() {
 
 #[test]
 fn a_png_texture_is_read() {
-    let dir = std::env::temp_dir().join(format!("illum-texfilter-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = crate::run::scratch("illum-texfilter");
     let file = dir.join("stripes.png");
     // Vertical stripes 0/255 of width 2 on 16 × 16.
     let pixels: Vec<u8> = (0..256)
