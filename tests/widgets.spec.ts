@@ -40,6 +40,17 @@ for (const s of slides.filter((s) => s.widgets.length > 0)) {
       m = await size();
     }
     expect(over(m), `the page is ${m.w}×${m.h}, more than the 1280×720 screen`).toBe(false);
+    // Every plot shown fills its place: no narrower than the 160 px Plot draws at least, and
+    // its canvas no wider than its container (a plot drawn wider than its place once held a
+    // tab open, slides 28 and 29).
+    const plots = () =>
+      page.evaluate(() =>
+        [...document.querySelectorAll<HTMLElement>('.uplot')]
+          .filter((p) => p.offsetParent !== null)
+          .map((p) => ({ root: p.getBoundingClientRect().width, canvas: p.querySelector('canvas')!.getBoundingClientRect().width, place: p.parentElement!.clientWidth })),
+      );
+    const misfit = (p: { root: number; canvas: number; place: number }) => p.root < 159.5 || p.canvas > p.place + 1;
+    await expect.poll(async () => (await plots()).filter(misfit), { timeout: 3000 }).toEqual([]);
     await page.evaluate(axe);
     const violations = await page.evaluate(async () => {
       const r = await (window as any).axe.run(document, { resultTypes: ['violations'] });

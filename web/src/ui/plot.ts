@@ -7,6 +7,7 @@
 
 import uPlot from 'uplot';
 import 'uplot/dist/uPlot.min.css';
+import './plot.css';
 import { align, type Series } from './plot-data';
 
 export type { Series };
