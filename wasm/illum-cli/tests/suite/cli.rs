@@ -102,8 +102,7 @@ fn bad_input_exits_2_with_one_line() {
 }
 
 fn temp_dir(name: &str) -> std::path::PathBuf {
-    let dir = crate::run::scratch(&format!("illum-cli-{name}"));
-    dir
+    crate::run::scratch(&format!("illum-cli-{name}"))
 }
 
 #[test]

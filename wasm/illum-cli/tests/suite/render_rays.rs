@@ -9,8 +9,7 @@ use std::path::PathBuf;
 use std::process::Command;
 
 fn dir() -> PathBuf {
-    let d = crate::run::scratch("illum-render-rays");
-    d
+    crate::run::scratch("illum-render-rays")
 }
 
 /// Renders `scene` (JSON text) at 40 × 30; the exit code, the JSON and stderr.
