@@ -349,7 +349,7 @@ test('accel-compare: the object slider (log scale) re-renders at the count it sh
 // ---------------------------------------------------------------------------------------------
 // ray casting on the worker pool
 
-test('raycast: the bunny under raydef.json hits 110,668 of 262,144 rays; every structure and every band split give the same pixels', async ({ page }) => {
+test('raycast: the bunny under raydef.json hits 110,668 of 262,144 rays; every structure and every band split give the same pixels and the same hits to the last bit', async ({ page }) => {
   test.setTimeout(120_000);
   await page.goto('./#/1');
   await page.waitForFunction(() => (window as any).illum?.engine);
@@ -358,19 +358,22 @@ test('raycast: the bunny under raydef.json hits 110,668 of 262,144 rays; every s
     const out = [];
     for (const [structure, bands] of [['bvh', 1], ['bvh', 7], ['none', 3], ['grid', 'auto'], ['octree', 2]] as const) {
       const f = await engine.render('raycast-test', 'raycast', { structure }, 512, 512, { bands });
-      out.push({ structure, bands: f.bands, pixels: f.pixels as Uint8ClampedArray, hits: f.stats.work.hits, built: f.stats.structure });
+      out.push({ structure, bands: f.bands, pixels: f.pixels as Uint8ClampedArray, hits: f.stats.work.hits, digest: f.stats.work.hit_digest, built: f.stats.structure });
     }
     const ref = out[0].pixels;
     return out.map((o) => {
       let differ = 0;
       for (let k = 0; k < ref.length; k++) if (o.pixels[k] !== ref[k]) differ++;
-      return { structure: o.structure, bands: o.bands, hits: o.hits, built: o.built, differ };
+      return { structure: o.structure, bands: o.bands, hits: o.hits, digest: o.digest, built: o.built, differ };
     });
   });
   // The count of the definition (raydef.json: 110,668 of the 512 × 512 primary rays hit).
   for (const x of r) {
     expect(x.hits, `${x.structure} in ${x.bands} bands`).toBe(110_668);
     expect(x.differ, `${x.structure} in ${x.bands} bands`).toBe(0);
+    // The same primitive at the same t, to the last bit, for every ray: brute force's scalar
+    // tests against the structures' (the BVH's packets test two rays per f64x2 in wasm).
+    expect(x.digest, `${x.structure} in ${x.bands} bands`).toBe(r[0].digest);
     expect(x.built).toBe(x.structure);
   }
   expect(r.map((x) => x.bands).slice(0, 2)).toEqual([1, 7]);

@@ -97,6 +97,19 @@ pub struct RaycastWork {
     /// for the whole packet).
     pub node_boxes: u64,
     pub cells: u64,
+    /// Over the hits, the sum of 20 bits of a hash of the ray's pixel, the primitive hit and the
+    /// bits of its `t`: two casts with the same digest found, but for a chance of about one in
+    /// a million, the same primitive at the same `t`, to the last bit, for every ray. (A sum,
+    /// so that it adds up over bands.)
+    pub hit_digest: u64,
+}
+
+/// 20 bits of a hash (splitmix64's finaliser) of one hit, for [`RaycastWork::hit_digest`].
+fn hit_hash(pixel: u64, primitive: u32, t: f64) -> u64 {
+    let mut z = (pixel << 32 | primitive as u64) ^ t.to_bits().rotate_left(17);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    (z ^ (z >> 31)) & 0xF_FFFF
 }
 
 /// What `raycast` did.
@@ -158,7 +171,7 @@ fn raycast(session: &mut Session, p: Raycast, screen: &Screen) -> Result<Rendere
     let camera = RayDef::get().screen(screen.width, screen.height);
     let mut img = RgbaImage::new(screen.width, rows.len());
     let mut counts = Counts::default();
-    let mut hits = 0;
+    let (mut hits, mut digest) = (0, 0);
     // Strips of rows, each cast tile by tile: neighbouring rays, which the BVH traces as one
     // packet.
     let ((tw, th), range) = (TILE, rows.range());
@@ -190,6 +203,8 @@ fn raycast(session: &mut Session, p: Raycast, screen: &Screen) -> Result<Rendere
             let rgb = match hit {
                 Some(h) => {
                     hits += 1;
+                    let pixel = row as u64 * screen.width as u64 + col as u64;
+                    digest += hit_hash(pixel, h.primitive, h.t);
                     let s = (0.15 + 0.85 * h.normal.dot(ray.direction).abs()) as f32;
                     [s, s * 0.93, s * 0.84]
                 }
@@ -209,6 +224,7 @@ fn raycast(session: &mut Session, p: Raycast, screen: &Screen) -> Result<Rendere
             tests: counts.primitive_tests(),
             node_boxes: counts.node_box,
             cells: counts.cell,
+            hit_digest: digest,
         },
         skipped: if p.structure == Pick::Plan {
             plan.skipped.clone()

@@ -216,6 +216,112 @@ fn inside_or_on_edges<R: Real>(
     })
 }
 
+/// The f64 test of one triangle for two rays whose frames share their axes (`k_x`, `k_y`,
+/// `k_z`), each lane the same operations as [`WatertightRay::intersect`] on its ray: the same
+/// results to the last bit. Two rays of a packet meet the same triangles; the pair shares the
+/// loads of the vertices and axes, and in wasm the two rays go in the two lanes of an f64x2.
+#[inline(always)]
+pub fn intersect_pair(
+    w: [&WatertightRay<glam::DVec3>; 2],
+    v: [glam::DVec3; 3],
+    t_min: f64,
+    t_max: [f64; 2],
+) -> [Option<TriangleHit<f64>>; 2] {
+    #[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+    {
+        pair_simd(w, v, t_min, t_max)
+    }
+    #[cfg(not(all(target_arch = "wasm32", target_feature = "simd128")))]
+    {
+        pair_scalar(w, v, t_min, t_max)
+    }
+}
+
+/// [`intersect_pair`] lane by lane.
+#[cfg_attr(
+    all(target_arch = "wasm32", target_feature = "simd128"),
+    allow(dead_code)
+)]
+#[inline(always)]
+fn pair_scalar(
+    w: [&WatertightRay<glam::DVec3>; 2],
+    [a, b, c]: [glam::DVec3; 3],
+    t_min: f64,
+    t_max: [f64; 2],
+) -> [Option<TriangleHit<f64>>; 2] {
+    [0, 1].map(|l| w[l].intersect(a, b, c, t_min, t_max[l]))
+}
+
+/// [`intersect_pair`] with the two rays in the two lanes of wasm's f64x2: the same IEEE
+/// operations as the scalar test (a component of `p − o` is the difference of the
+/// components), so the same results to the last bit.
+#[cfg(all(target_arch = "wasm32", target_feature = "simd128"))]
+#[inline(always)]
+fn pair_simd(
+    w: [&WatertightRay<glam::DVec3>; 2],
+    v: [glam::DVec3; 3],
+    t_min: f64,
+    t_max: [f64; 2],
+) -> [Option<TriangleHit<f64>>; 2] {
+    use core::arch::wasm32::*;
+    let (kx, ky, kz) = (w[0].kx, w[0].ky, w[0].kz);
+    let (ox, oy, oz) = (
+        f64x2(w[0].origin[kx], w[1].origin[kx]),
+        f64x2(w[0].origin[ky], w[1].origin[ky]),
+        f64x2(w[0].origin[kz], w[1].origin[kz]),
+    );
+    let (sx, sy, sz) = (
+        f64x2(w[0].sx, w[1].sx),
+        f64x2(w[0].sy, w[1].sy),
+        f64x2(w[0].sz, w[1].sz),
+    );
+    let shear = |p: glam::DVec3| {
+        let dz = f64x2_sub(f64x2_splat(p[kz]), oz);
+        (
+            f64x2_sub(f64x2_sub(f64x2_splat(p[kx]), ox), f64x2_mul(sx, dz)),
+            f64x2_sub(f64x2_sub(f64x2_splat(p[ky]), oy), f64x2_mul(sy, dz)),
+            f64x2_mul(sz, dz),
+        )
+    };
+    let (a, b, c) = (shear(v[0]), shear(v[1]), shear(v[2]));
+    let edge = |p: (v128, v128, v128), q: (v128, v128, v128)| {
+        f64x2_sub(f64x2_mul(p.0, q.1), f64x2_mul(p.1, q.0))
+    };
+    let (u, v, w) = (edge(c, b), edge(a, c), edge(b, a));
+    let zero = f64x2_splat(0.0);
+    let neg = v128_or(
+        v128_or(f64x2_lt(u, zero), f64x2_lt(v, zero)),
+        f64x2_lt(w, zero),
+    );
+    let pos = v128_or(
+        v128_or(f64x2_gt(u, zero), f64x2_gt(v, zero)),
+        f64x2_gt(w, zero),
+    );
+    let outside = i64x2_bitmask(v128_and(neg, pos));
+    if outside == 0b11 {
+        return [None, None];
+    }
+    let lane = |x: v128, l: usize| {
+        if l == 0 {
+            f64x2_extract_lane::<0>(x)
+        } else {
+            f64x2_extract_lane::<1>(x)
+        }
+    };
+    [0, 1].map(|l| {
+        if outside >> l & 1 == 1 {
+            return None;
+        }
+        let s = |p: (v128, v128, v128)| Sheared {
+            x: lane(p.0, l),
+            y: lane(p.1, l),
+            z: lane(p.2, l),
+        };
+        let uvw = [lane(u, l), lane(v, l), lane(w, l)];
+        inside_or_on_edges(s(a), s(b), s(c), uvw, t_min, t_max[l])
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

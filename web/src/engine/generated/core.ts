@@ -1114,7 +1114,14 @@ tests: number,
  * Slab tests of node boxes: a ray's own, and a BVH packet's interval tests (one per box
  * for the whole packet).
  */
-node_boxes: number, cells: number, };
+node_boxes: number, cells: number, 
+/**
+ * Over the hits, the sum of 20 bits of a hash of the ray's pixel, the primitive hit and the
+ * bits of its `t`: two casts with the same digest found, but for a chance of about one in
+ * a million, the same primitive at the same `t`, to the last bit, for every ray. (A sum,
+ * so that it adds up over bands.)
+ */
+hit_digest: number, };
 
 export type RaycastStats = { structure: Structure, plan: Choice, primitives: number, 
 /**

@@ -126,6 +126,20 @@ pub trait Primitives: Sync {
         t_max: f64,
         counts: &mut Counts,
     ) -> Option<Found>;
+    /// The tests of primitive `k` for two rays at once (each with its own `t_max`): the same
+    /// results as two calls of [`Primitives::test`], which a set may run side by side.
+    #[inline(always)]
+    fn test_pair(
+        &self,
+        prepared: [&Self::Prepared; 2],
+        rays: [&Ray64; 2],
+        k: usize,
+        t_min: f64,
+        t_max: [f64; 2],
+        counts: &mut Counts,
+    ) -> [Option<Found>; 2] {
+        test_each(self, prepared, rays, k, t_min, t_max, counts)
+    }
     /// The full hit of what `test` found for primitive `k`.
     fn hit(&self, ray: &Ray64, k: usize, found: &Found) -> Hit;
     /// Brute force's testing order: of two hits at the same `t` the smaller key wins.
@@ -168,11 +182,49 @@ impl<'a, P: Primitives> Query<'a, P> {
     /// above it, as tests take open intervals) sees every candidate that could win.
     #[inline]
     pub fn consider(&self, k: usize, best: &mut Option<Best>, counts: &mut Counts) {
-        let limit = best.map_or(self.t_max, |b| b.t.next_up());
-        if let Some(found) = self
-            .prims
-            .test(&self.prepared, self.ray, k, self.t_min, limit, counts)
-        {
+        let found = self.prims.test(
+            &self.prepared,
+            self.ray,
+            k,
+            self.t_min,
+            self.limit(best),
+            counts,
+        );
+        self.keep(k, found, best);
+    }
+
+    /// [`Query::consider`] of primitive `k` for two queries with the same primitives and
+    /// `t_min`, tested side by side ([`Primitives::test_pair`]).
+    #[inline]
+    pub fn consider_pair(
+        q: [&Self; 2],
+        k: usize,
+        [b0, b1]: [&mut Option<Best>; 2],
+        counts: &mut Counts,
+    ) {
+        let limit = [q[0].limit(b0), q[1].limit(b1)];
+        let [f0, f1] = q[0].prims.test_pair(
+            [&q[0].prepared, &q[1].prepared],
+            [q[0].ray, q[1].ray],
+            k,
+            q[0].t_min,
+            limit,
+            counts,
+        );
+        q[0].keep(k, f0, b0);
+        q[1].keep(k, f1, b1);
+    }
+
+    /// The upper end of a test's interval: up to and including the best hit so far.
+    #[inline(always)]
+    fn limit(&self, best: &Option<Best>) -> f64 {
+        best.map_or(self.t_max, |b| b.t.next_up())
+    }
+
+    /// Keeps `found` (of primitive `k`) when it beats `best`.
+    #[inline(always)]
+    fn keep(&self, k: usize, found: Option<Found>, best: &mut Option<Best>) {
+        if let Some(found) = found {
             let t = found.t();
             let key = self.prims.key(k);
             if best.is_none_or(|b| t < b.t || (t == b.t && key < b.key)) {
@@ -193,6 +245,20 @@ impl<'a, P: Primitives> Query<'a, P> {
     pub fn hit(&self, best: Option<Best>) -> Option<Hit> {
         best.map(|b| self.prims.hit(self.ray, b.k, &b.found))
     }
+}
+
+/// [`Primitives::test_pair`] as two calls of [`Primitives::test`].
+#[inline(always)]
+pub fn test_each<P: Primitives + ?Sized>(
+    prims: &P,
+    prepared: [&P::Prepared; 2],
+    rays: [&Ray64; 2],
+    k: usize,
+    t_min: f64,
+    t_max: [f64; 2],
+    counts: &mut Counts,
+) -> [Option<Found>; 2] {
+    [0, 1].map(|l| prims.test(prepared[l], rays[l], k, t_min, t_max[l], counts))
 }
 
 /// Brute force over primitives: every one tested, in key order.

@@ -3,7 +3,7 @@
 //! other bounded shape is one primitive, and shapes without finite bounds are handed back to be
 //! tested by every ray.
 
-use super::{Found, Primitives};
+use super::{test_each, Found, Primitives};
 use crate::ray::aabb::Aabb;
 use crate::ray::counts::Counts;
 use crate::ray::hit::{Hit, Intersect};
@@ -11,7 +11,7 @@ use crate::ray::mesh::{triangle_hit, TriangleTest};
 use crate::ray::moller_trumbore;
 use crate::ray::ray::Ray64;
 use crate::ray::shape::Shape;
-use crate::ray::watertight::{intersect_sheared, WatertightRay};
+use crate::ray::watertight::{intersect_pair, intersect_sheared, WatertightRay};
 use glam::DVec3;
 
 /// One primitive.
@@ -155,6 +155,27 @@ impl Primitives for ShapeSet {
             }
             Item::Shape(s) => self.test_shape(*s, ray, k, t_min, t_max, counts),
         }
+    }
+
+    /// Two rays whose sheared frames share their axes test a watertight triangle side by
+    /// side; anything else is tested ray by ray.
+    #[inline(always)]
+    fn test_pair(
+        &self,
+        w: [&WatertightRay<DVec3>; 2],
+        rays: [&Ray64; 2],
+        k: usize,
+        t_min: f64,
+        t_max: [f64; 2],
+        counts: &mut Counts,
+    ) -> [Option<Found>; 2] {
+        if let Some(Item::Triangle(v, TriangleTest::Watertight)) = self.items.get(k) {
+            if (w[0].kx, w[0].ky, w[0].kz) == (w[1].kx, w[1].ky, w[1].kz) {
+                counts.triangle += 2;
+                return intersect_pair(w, *v, t_min, t_max).map(|h| h.map(Found::Triangle));
+            }
+        }
+        test_each(self, w, rays, k, t_min, t_max, counts)
     }
 
     fn hit(&self, ray: &Ray64, k: usize, found: &Found) -> Hit {

@@ -309,19 +309,38 @@ impl<P: Primitives> Bvh<P> {
             if e.count > 0 {
                 let t = leaf_t.pop().unwrap_or([Vec4::NEG_INFINITY; GROUPS]);
                 let leaf = e.child as usize..(e.child + e.count) as usize;
+                // The rays two at a time (`i < j`), which the primitives may test side by
+                // side; each ray still meets the leaf's primitives in their order.
                 let mut m = lanes.in_range(&t, e.mask);
                 while m != 0 {
                     let i = m.trailing_zeros() as usize;
                     m &= m - 1;
-                    let before = best[i].map(|b| b.t);
-                    let query = queries[i]
-                        .get_or_insert_with(|| Query::new(&self.prims, ray(i), t_min, t_max));
-                    for k in leaf.clone() {
-                        query.consider(k, &mut best[i], counts);
+                    let j = (m != 0).then(|| m.trailing_zeros() as usize);
+                    m &= m.wrapping_sub(1);
+                    let rays = [Some(i), j];
+                    let before = rays.map(|r| r.and_then(|r| best[r]).map(|b| b.t));
+                    for r in rays.into_iter().flatten() {
+                        queries[r]
+                            .get_or_insert_with(|| Query::new(&self.prims, ray(r), t_min, t_max));
                     }
-                    if let Some(b) = best[i] {
-                        if Some(b.t) != before {
-                            lanes.lower_limit(i, up(b.t * lanes.per_t[i]));
+                    if let Some(j) = j {
+                        let (head, tail) = best.split_at_mut(j);
+                        let (bi, bj) = (&mut head[i], &mut tail[0]);
+                        let q = [&queries[i], &queries[j]].map(|q| q.as_ref().unwrap());
+                        for k in leaf.clone() {
+                            Query::consider_pair(q, k, [&mut *bi, &mut *bj], counts);
+                        }
+                    } else {
+                        let q = queries[i].as_ref().unwrap();
+                        for k in leaf.clone() {
+                            q.consider(k, &mut best[i], counts);
+                        }
+                    }
+                    for (r, before) in rays.into_iter().zip(before) {
+                        if let Some(b) = r.and_then(|r| best[r]) {
+                            if Some(b.t) != before {
+                                lanes.lower_limit(r.unwrap(), up(b.t * lanes.per_t[r.unwrap()]));
+                            }
                         }
                     }
                 }
