@@ -91,62 +91,59 @@ impl Lanes {
     /// as one packet.
     fn new(rays: &[Ray64], reach: f32, t_min: f64, t_max: f64) -> Option<Lanes> {
         let n = rays.len();
-        // Each ray's numbers, ray by ray, into one row per quantity (so a group of four is one
-        // load); the padding repeats the last ray, so it widens no range.
-        let mut u = [[0.0f32; PACKET]; 3];
-        let mut o = [[0.0f32; PACKET]; 3];
-        let mut delta = [0.0f32; PACKET];
         let mut per_t = [0.0f64; PACKET];
-        // Primary rays share their origin: its numbers are worked out once.
+        // Primary rays share their origin: its numbers are worked out once, and splatted.
         let shared = rays.iter().all(|r| r.origin == rays[0].origin);
         let common = Scaled::origin(rays[0].origin, reach);
-        for i in 0..PACKET {
-            let ray = &rays[i.min(n - 1)];
-            let (ui, t) = Scaled::direction(ray.direction);
-            let (oi, d) = if shared {
-                common
-            } else {
-                Scaled::origin(ray.origin, reach)
-            };
-            for k in 0..3 {
-                u[k][i] = ui[k];
-                o[k][i] = oi[k];
-            }
-            delta[i] = d;
-            per_t[i] = t;
-        }
-        let group = |row: &[f32; PACKET], g: usize| Vec4::from_slice(&row[4 * g..4 * g + 4]);
         let mut inv = [[Vec4::ZERO; 3]; GROUPS];
         let mut c_near = [[Vec4::ZERO; 3]; GROUPS];
         let mut c_far = [[Vec4::ZERO; 3]; GROUPS];
         let mut t_min4 = [Vec4::ZERO; GROUPS];
         let mut limit = [Vec4::NEG_INFINITY; GROUPS];
-        let mut finite = true;
+        let mut finite = common.0.iter().all(|x| x.is_finite()) && common.1.is_finite();
         let mut signs = [0u32; 3];
-        // The scaled interval of each ray; the common (0, ∞) needs no per-ray work.
-        let lane_t = |g: usize, t: f64, round: fn(f64) -> f32| {
-            Vec4::from_array(std::array::from_fn(|l| round(t * per_t[4 * g + l])))
-        };
+        // Group by group, each quantity of four rays made in registers (four scalars stored
+        // and read back as one vector would wait for the stores); the padding repeats the last
+        // ray, so it widens no range.
         for g in 0..GROUPS {
-            let d = group(&delta, g);
+            let ray = |l: usize| &rays[(4 * g + l).min(n - 1)];
+            let scaled: [([f32; 3], f64); 4] =
+                std::array::from_fn(|l| Scaled::direction(ray(l).direction));
+            let (o, d) = if shared {
+                (common.0.map(Vec4::splat), Vec4::splat(common.1))
+            } else {
+                let own: [([f32; 3], f32); 4] =
+                    std::array::from_fn(|l| Scaled::origin(ray(l).origin, reach));
+                let o = [0, 1, 2].map(|k| Vec4::from_array(own.map(|(o, _)| o[k])));
+                let d = Vec4::from_array(own.map(|(_, d)| d));
+                finite &= (o[0].is_finite_mask() & o[1].is_finite_mask() & o[2].is_finite_mask())
+                    .all()
+                    && d.is_finite_mask().all();
+                (o, d)
+            };
+            for (l, (_, t)) in scaled.iter().enumerate() {
+                per_t[4 * g + l] = *t;
+            }
             for k in 0..3 {
-                let o = group(&o[k], g);
-                let i = Vec4::ONE / group(&u[k], g);
+                let i = Vec4::ONE / Vec4::from_array(scaled.map(|(u, _)| u[k]));
                 let pad = d * i.abs();
-                let oi = o * i;
+                let oi = o[k] * i;
                 (c_near[g][k], c_far[g][k]) = (oi + pad, oi - pad);
                 inv[g][k] = i;
-                finite &= (o.is_finite_mask() & d.is_finite_mask()).all()
-                    && (c_near[g][k].is_finite_mask() & c_far[g][k].is_finite_mask()).all();
+                finite &= (c_near[g][k].is_finite_mask() & c_far[g][k].is_finite_mask()).all();
                 signs[k] |= 1 << i.cmpge(Vec4::ZERO).bitmask();
             }
+            // The scaled interval of each ray; the common (0, ∞) needs no per-ray work.
+            let lane_t = |t: f64, round: fn(f64) -> f32| {
+                Vec4::from_array(std::array::from_fn(|l| round(t * per_t[4 * g + l])))
+            };
             if t_min != 0.0 {
-                t_min4[g] = lane_t(g, t_min, down);
+                t_min4[g] = lane_t(t_min, down);
             }
             let hi = if t_max == f64::INFINITY {
                 Vec4::INFINITY
             } else {
-                lane_t(g, t_max, up)
+                lane_t(t_max, up)
             };
             let valid = Vec4::from_array(std::array::from_fn(|l| (4 * g + l) as f32))
                 .cmplt(Vec4::splat(n as f32));
