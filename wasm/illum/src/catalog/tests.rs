@@ -48,7 +48,7 @@ fn bands_assemble_into_the_frame_with_additive_work() {
         assert!(pixels == full.images[0].pixels, "{}: bands differ", e.name);
         let (work, whole) = (work.unwrap(), &full.stats["work"]);
         if e.name == "raycast" {
-            // Ray casting traces tiles of 8×4 pixels as packets, and a band that cuts through
+            // Ray casting traces tiles of 16×4 pixels as packets, and a band that cuts through
             // a tile casts it as two smaller packets: the rays, the hits and their digest add up; the box and
             // triangle tests are the work the bands' packets did, near the whole frame's.
             for key in ["rays", "hits", "hit_digest"] {

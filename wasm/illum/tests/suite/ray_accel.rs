@@ -190,7 +190,7 @@ fn raydef_hit_count_with_a_bvh() {
     assert_eq!(n, BUNNY_HITS);
 }
 
-/// The definition's rays in tiles of 8×4 pixels ([`TILE`], the raycast scene's packets) and row by row
+/// The definition's rays in tiles of 16×4 pixels ([`TILE`], the raycast scene's packets) and row by row
 /// (`illum raybench`'s), cast together: every ray's own hit, bit for bit, and the hit count.
 #[test]
 fn raydef_packets_give_every_ray_its_own_hit() {
@@ -227,9 +227,10 @@ fn raydef_packets_give_every_ray_its_own_hit() {
         let tests = c.primitive_tests() as f64 / rays.len() as f64;
         assert!(tests < 2.0, "{tests} triangle tests per ray");
         // The packets ran: a ray's own box tests are left for the leaves (the interval test
-        // of the whole packet decides the inner nodes).
+        // of the whole packet decides the inner nodes). With 64 rays a packet, about a third
+        // of the rays' own tests are left (2.95 times fewer in the rows of `illum raybench`).
         assert!(
-            c.node_box * 3 < one.node_box,
+            c.node_box * 2 < one.node_box,
             "{} {}",
             c.node_box,
             one.node_box

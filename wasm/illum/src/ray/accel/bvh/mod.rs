@@ -9,7 +9,7 @@
 //!   (SSE2 natively, `simd128` in the browser — through glam's `Vec4`);
 //! - [`traverse`]: front to back (the nearest child box first), skipping every box that starts
 //!   beyond the nearest hit so far; a shadow feeler stops at the first hit;
-//! - [`packet`]: 32 neighbouring rays walking the tree together.
+//! - [`packet`]: 64 neighbouring rays walking the tree together.
 
 pub mod build;
 pub mod packet;

@@ -1,4 +1,4 @@
-//! Packets of rays through the BVH: up to 32 neighbouring rays (a [`TILE`] of 8×4 pixels of a
+//! Packets of rays through the BVH: up to 64 neighbouring rays (a [`TILE`] of 16×4 pixels of a
 //! primary-ray image) walk the tree together.
 //!
 //! - **Inner nodes: one interval test for the packet.** Over the packet, each ray constant of the
@@ -28,12 +28,15 @@ use crate::ray::hit::Hit;
 use crate::ray::ray::Ray64;
 use glam::Vec4;
 
-/// The pixels of a primary-ray image that make a packet: 8 columns by 4 rows.
-pub const TILE: (u32, u32) = (8, 4);
+/// The pixels of a primary-ray image that make a packet: 16 columns by 4 rows (64 rays:
+/// measured in wasm, 32 rays in 8 × 4 took about 2 % longer a frame, and 16 in 4 × 4 7 % longer).
+pub const TILE: (u32, u32) = (16, 4);
 /// Rays in a packet.
 pub const PACKET: usize = (TILE.0 * TILE.1) as usize;
 /// Groups of four rays (one SIMD register each).
 const GROUPS: usize = PACKET / 4;
+/// Bit `i`: ray `i` of a packet.
+type Mask = u64;
 
 /// A box to visit: a node, or a leaf's primitives, with the rays that entered it.
 #[derive(Clone, Copy)]
@@ -41,7 +44,7 @@ struct Entry {
     child: u32,
     count: u32,
     /// Bit `i`: ray `i` entered the box.
-    mask: u32,
+    mask: Mask,
     /// A node: a lower bound of every ray's entry `t` (scaled) into it (the largest interval
     /// bound on the way down). A leaf's rays have their own, on [`Stack::leaf_t`].
     floor: f32,
@@ -206,7 +209,7 @@ impl Lanes {
     /// The rays of `active` whose own slab test lets them into child `c` of `n` (the single
     /// ray's test of [`super::traverse`], four rays at a time), and each one's entry `t`.
     #[inline(always)]
-    fn rays_entering(&self, n: &Node, c: usize, active: u32, t: &mut LeafT) -> u32 {
+    fn rays_entering(&self, n: &Node, c: usize, active: Mask, t: &mut LeafT) -> Mask {
         let plane = |r: usize| Vec4::splat(n.planes[r][c]);
         let (near, far) = (self.near, self.far);
         let b0 = [plane(near[0]), plane(near[1]), plane(near[2])];
@@ -225,7 +228,7 @@ impl Lanes {
             let t1z = b1[2] * inv[2] - cf[2];
             let t_near = t0x.max(t0y).max(t0z.max(self.t_min[g]));
             let t_far = t1x.min(t1y).min(t1z.min(self.limit[g]));
-            hit |= t_near.cmple(t_far).bitmask() << (4 * g);
+            hit |= (t_near.cmple(t_far).bitmask() as Mask) << (4 * g);
             *t = t_near;
         }
         hit & active
@@ -243,21 +246,21 @@ impl Lanes {
 
     /// The rays of `mask` still in range at their entry `t` into a leaf.
     #[inline(always)]
-    fn in_range(&self, t: &LeafT, mask: u32) -> u32 {
+    fn in_range(&self, t: &LeafT, mask: Mask) -> Mask {
         let mut m = 0;
         for (g, (t, limit)) in t.iter().zip(&self.limit).enumerate() {
-            m |= t.cmple(*limit).bitmask() << (4 * g);
+            m |= (t.cmple(*limit).bitmask() as Mask) << (4 * g);
         }
         m & mask
     }
 
     /// The rays of `mask` still in range at a node entered no earlier than `floor`.
     #[inline(always)]
-    fn beyond(&self, floor: f32, mask: u32) -> u32 {
+    fn beyond(&self, floor: f32, mask: Mask) -> Mask {
         let floor = Vec4::splat(floor);
         let mut m = 0;
         for (g, limit) in self.limit.iter().enumerate() {
-            m |= floor.cmple(*limit).bitmask() << (4 * g);
+            m |= (floor.cmple(*limit).bitmask() as Mask) << (4 * g);
         }
         m & mask
     }
@@ -298,7 +301,7 @@ impl<P: Primitives> Bvh<P> {
         stack.push(Entry {
             child: 0,
             count: 0,
-            mask: u32::MAX >> (32 - n),
+            mask: Mask::MAX >> (PACKET - n),
             floor: f32::NEG_INFINITY,
         });
         let mut tests = 0u64;
