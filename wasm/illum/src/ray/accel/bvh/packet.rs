@@ -38,31 +38,25 @@ const GROUPS: usize = PACKET / 4;
 /// Bit `i`: ray `i` of a packet.
 type Mask = u64;
 
-/// A box to visit: a node, or a leaf's primitives, with the rays that entered it.
+/// A box to visit: a node, or a leaf's primitives, with the rays that may enter it.
 #[derive(Clone, Copy)]
 struct Entry {
     child: u32,
     count: u32,
-    /// Bit `i`: ray `i` entered the box.
+    /// Bit `i`: ray `i` entered the box's parent.
     mask: Mask,
-    /// A node: a lower bound of every ray's entry `t` (scaled) into it (the largest interval
-    /// bound on the way down). A leaf's rays have their own, on [`Stack::leaf_t`].
+    /// A lower bound of every ray's entry `t` (scaled) into the box (the largest interval
+    /// bound on the way down).
     floor: f32,
+    /// A leaf: the node that holds it, and its slot there (where its box is).
+    parent: u32,
+    slot: u32,
 }
 
-/// Each ray's entry `t` (scaled) into a leaf, lane `i % 4` of group `i / 4`.
-type LeafT = [Vec4; GROUPS];
-
-/// The walk's stack, kept between packets: the boxes to visit, and beside it the rays' entry
-/// into each leaf on it (pushed and popped with the leaf's entry, so in the same order).
+/// The walk's stack, kept between packets.
 #[derive(Default)]
 pub struct Stack {
     boxes: Vec<Entry>,
-    leaf_t: Vec<LeafT>,
-    /// The rays' entry into each child of the node at hand, kept here rather than 512 bytes
-    /// filled afresh at every node. A group no ray of the packet is active in keeps stale
-    /// values, which the rays' masks never read.
-    times: [LeafT; 4],
 }
 
 /// The packet's slab-test constants, lane by lane.
@@ -206,16 +200,17 @@ impl Lanes {
         (t_near, t_near.cmple(t_far).bitmask())
     }
 
-    /// The rays of `active` whose own slab test lets them into child `c` of `n` (the single
-    /// ray's test of [`super::traverse`], four rays at a time), and each one's entry `t`.
+    /// The rays of `active` whose own slab test, up to their nearest hit so far, lets them
+    /// into child `c` of `n` (the single ray's test of [`super::traverse`], four rays at a
+    /// time).
     #[inline(always)]
-    fn rays_entering(&self, n: &Node, c: usize, active: Mask, t: &mut LeafT) -> Mask {
+    fn rays_entering(&self, n: &Node, c: usize, active: Mask) -> Mask {
         let plane = |r: usize| Vec4::splat(n.planes[r][c]);
         let (near, far) = (self.near, self.far);
         let b0 = [plane(near[0]), plane(near[1]), plane(near[2])];
         let b1 = [plane(far[0]), plane(far[1]), plane(far[2])];
         let mut hit = 0;
-        for (g, t) in t.iter_mut().enumerate() {
+        for g in 0..GROUPS {
             if (active >> (4 * g)) & 0xf == 0 {
                 continue;
             }
@@ -229,7 +224,6 @@ impl Lanes {
             let t_near = t0x.max(t0y).max(t0z.max(self.t_min[g]));
             let t_far = t1x.min(t1y).min(t1z.min(self.limit[g]));
             hit |= (t_near.cmple(t_far).bitmask() as Mask) << (4 * g);
-            *t = t_near;
         }
         hit & active
     }
@@ -242,16 +236,6 @@ impl Lanes {
             let all = (1..GROUPS).fold(self.limit[0], |m, g| m.max(self.limit[g]));
             self.limit_hi = all.max_element();
         }
-    }
-
-    /// The rays of `mask` still in range at their entry `t` into a leaf.
-    #[inline(always)]
-    fn in_range(&self, t: &LeafT, mask: Mask) -> Mask {
-        let mut m = 0;
-        for (g, (t, limit)) in t.iter().zip(&self.limit).enumerate() {
-            m |= (t.cmple(*limit).bitmask() as Mask) << (4 * g);
-        }
-        m & mask
     }
 
     /// The rays of `mask` still in range at a node entered no earlier than `floor`.
@@ -291,27 +275,33 @@ impl<P: Primitives> Bvh<P> {
         // of the packet that enters none needs none.
         let mut queries: [Option<Query<P>>; PACKET] = std::array::from_fn(|_| None);
         let mut best: [Option<Best>; PACKET] = [None; PACKET];
-        let Stack {
-            boxes: stack,
-            leaf_t,
-            times,
-        } = stack;
+        let Stack { boxes: stack } = stack;
         stack.clear();
-        leaf_t.clear();
         stack.push(Entry {
             child: 0,
             count: 0,
             mask: Mask::MAX >> (PACKET - n),
             floor: f32::NEG_INFINITY,
+            parent: 0,
+            slot: 0,
         });
         let mut tests = 0u64;
         while let Some(e) = stack.pop() {
+            let active = lanes.beyond(e.floor, e.mask);
+            if active == 0 {
+                continue;
+            }
             if e.count > 0 {
-                let t = leaf_t.pop().unwrap_or([Vec4::NEG_INFINITY; GROUPS]);
+                // A leaf: each ray's own test, now that its limit is its nearest hit so far
+                // (the same rays as testing first and checking the limit again later, as the
+                // limit only comes down), so that a ray tests only the primitives of the
+                // leaves it enters.
+                tests += active.count_ones() as u64;
+                let parent = &self.nodes[e.parent as usize];
+                let mut m = lanes.rays_entering(parent, e.slot as usize, active);
                 let leaf = e.child as usize..(e.child + e.count) as usize;
                 // The rays two at a time (`i < j`), which the primitives may test side by
                 // side; each ray still meets the leaf's primitives in their order.
-                let mut m = lanes.in_range(&t, e.mask);
                 while m != 0 {
                     let i = m.trailing_zeros() as usize;
                     m &= m - 1;
@@ -346,22 +336,18 @@ impl<P: Primitives> Bvh<P> {
                 }
                 continue;
             }
-            let active = lanes.beyond(e.floor, e.mask);
-            if active == 0 {
-                continue;
-            }
             let node = &self.nodes[e.child as usize];
             tests += node.boxes();
             let (bound, mut may) = lanes.interval(node);
             let bound = bound.to_array();
             // The children some ray enters, pushed farthest first (by the bound of their
             // entry), so that the nearest is taken next.
-            let mut kids = [(0.0f32, e, 0usize); 4];
+            let mut kids = [(0.0f32, e); 4];
             let mut found = 0;
             while may != 0 {
                 let c = may.trailing_zeros() as usize;
                 may &= may - 1;
-                let mut entry = Entry {
+                let entry = Entry {
                     child: node.child[c],
                     count: node.count[c],
                     mask: active,
@@ -371,29 +357,19 @@ impl<P: Primitives> Bvh<P> {
                     } else {
                         e.floor
                     },
+                    parent: e.child,
+                    slot: c as u32,
                 };
-                if entry.count > 0 {
-                    // A leaf: each ray's own test, so that a ray tests only the primitives of
-                    // the leaves it enters.
-                    tests += active.count_ones() as u64;
-                    entry.mask = lanes.rays_entering(node, c, active, &mut times[c]);
-                    if entry.mask == 0 {
-                        continue;
-                    }
-                }
                 let key = bound[c];
                 let mut j = found;
                 while j > 0 && kids[j - 1].0 < key {
                     kids[j] = kids[j - 1];
                     j -= 1;
                 }
-                kids[j] = (key, entry, c);
+                kids[j] = (key, entry);
                 found += 1;
             }
-            for &(_, entry, c) in &kids[..found] {
-                if entry.count > 0 {
-                    leaf_t.push(times[c]);
-                }
+            for &(_, entry) in &kids[..found] {
                 stack.push(entry);
             }
         }
