@@ -301,7 +301,9 @@ impl<P: Primitives> Bvh<P> {
                 let mut m = lanes.rays_entering(parent, e.slot as usize, active);
                 let leaf = e.child as usize..(e.child + e.count) as usize;
                 // The rays two at a time (`i < j`), which the primitives may test side by
-                // side; each ray still meets the leaf's primitives in their order.
+                // side; each ray still meets the leaf's primitives in their order. (Written
+                // with a slice of the one or two rays instead of `[Some(i), j]`, a frame took
+                // 3 % longer in wasm.)
                 while m != 0 {
                     let i = m.trailing_zeros() as usize;
                     m &= m - 1;
