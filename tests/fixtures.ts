@@ -1,7 +1,7 @@
 // Shared test fixtures: the slides as the files define them (read independently of the app's own
 // loader), and a page that records console errors, page errors and failed requests.
 
-import { test as base, expect, type Page } from '@playwright/test';
+import { test as base, expect, type Locator, type Page } from '@playwright/test';
 import { readdirSync, readFileSync } from 'node:fs';
 import { join } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -66,6 +66,24 @@ export { expect };
 /** Waits until the deck shows slide n. */
 export async function atSlide(page: Page, n: number) {
   await expect(page.locator('#app')).toHaveAttribute('data-slide', String(n));
+}
+
+/** Waits until `el`'s box has stayed the same for `ms`. A widget may still grow after its first
+ * frame (a plot's data or a longer status come later) and the deck then refits the column to the
+ * screen, so that a control moves: a click aimed just before lands beside it. */
+export async function settled(el: Locator, ms = 400) {
+  let last = '';
+  let since = Date.now();
+  await expect
+    .poll(
+      async () => {
+        const box = JSON.stringify(await el.boundingBox());
+        if (box !== last) [last, since] = [box, Date.now()];
+        return Date.now() - since >= ms;
+      },
+      { intervals: [50] },
+    )
+    .toBe(true);
 }
 
 /** Number of distinct RGBA values in a canvas: 1 means a constant (blank) image. */

@@ -5,7 +5,7 @@
 // (Before the worker pool, a crash left 5 of 6 widget kinds frozen until a reload.)
 
 import type { Locator, Page } from '@playwright/test';
-import { test, expect, atSlide, canvasHash } from './fixtures';
+import { test, expect, atSlide, canvasHash, settled } from './fixtures';
 
 interface Case {
   widget: string;
@@ -255,6 +255,7 @@ for (const c of cases) {
     await page.goto(`./#/${c.slide}`);
     const root = page.locator(`[data-widget=${c.widget}]`);
     await expect(root).toHaveAttribute('data-ready', 'true');
+    await settled(root);
     await c.first(root);
     await expect.poll(async () => c.landed(await state(root))).toBe(true);
     const restarts0 = await restarts(page);

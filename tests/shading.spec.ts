@@ -114,8 +114,15 @@ test.describe('shading-compare', () => {
   test('the log-log plot has a curve for each method with the current tessellation marked', async ({ page, problems }) => {
     await page.goto('./#/35');
     const root = page.locator(SC);
+    await expect(root).toHaveAttribute('data-ready', 'true');
+    const toggle = root.locator('button[data-method=exact]');
+    const box0 = (await toggle.boundingBox())!;
     // The sphere ladder (7 settings) plus the current tessellation 10.
     await expect.poll(() => json(page, SC, 'data-curves'), { timeout: 30_000 }).toEqual({ flat: 8, gouraud: 8, phong: 8 });
+    // The curves and their caption come after the first frame into the room kept for them: the
+    // controls stay where they were (once they moved by 40 px, and a click aimed at one missed).
+    const box1 = (await toggle.boundingBox())!;
+    expect(Math.abs(box1.x - box0.x) + Math.abs(box1.y - box0.y)).toBeLessThan(1);
     expect(await json(page, SC, 'data-curve-marked')).toEqual(['flat', 'gouraud', 'phong']);
     await expect(root.locator('[data-role=plot-caption]')).toContainText('now 10');
     expect(await distinctColours(page, `${SC} [data-role=plot] canvas`)).toBeGreaterThan(3);

@@ -32,9 +32,14 @@ export interface PlotOptions {
   /** uPlot's legend with the cursor readout (default shown); many series may name themselves
    * elsewhere. */
   legend?: boolean;
+  /** The rows of legend to keep room for before the data come (default 1): a plot of many series
+   * whose legend wraps says so, and its widget does not grow when they arrive. */
+  legendRows?: number;
 }
 
 const INK = '#c9ccd3';
+/** The height of one row of uPlot's legend as our styles draw it (px). */
+const LEGEND_ROW_PX = 30;
 const GRID = 'rgba(201, 204, 211, 0.15)';
 
 export class Plot {
@@ -50,6 +55,11 @@ export class Plot {
   ) {
     this.resize = new ResizeObserver(() => this.u?.setSize(this.size()));
     this.resize.observe(container);
+    // The plot's place is kept from the start: most plots get their data after the widget's first
+    // frame, and a plot that then pushed the controls down (and the deck's fit to the screen
+    // shrank the whole column) would move a button away from under a pointer on its way to it.
+    const legend = this.options.legend === false ? 0 : LEGEND_ROW_PX * (this.options.legendRows ?? 1);
+    container.style.minHeight = `${this.size().height + legend}px`;
   }
 
   private size() {

@@ -56,7 +56,7 @@ function read(link: LinkState, s: State) {
 
 export const mount: MountFn = (root, ctx) => {
   const kit = new Kit(root, ctx, LAYOUT(SIDE));
-  const plot = new Plot(kit.q('plot'), { x: { label: 'ms', log: true }, y: { label: 'relative error', log: true }, height: 130 });
+  const plot = new Plot(kit.q('plot'), { x: { label: 'ms', log: true }, y: { label: 'relative error', log: true }, height: 130, legendRows: 2 });
   kit.onDestroy(() => plot.destroy());
   // The slide's own setting is where the widget starts (a link changes it field by field).
   const start = withPreset(DEFAULTS, presetOf(PRESETS, root));

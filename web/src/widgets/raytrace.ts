@@ -131,7 +131,7 @@ export function mountTracer(root: HTMLElement, ctx: WidgetContext, presets: Pres
   const canvas = kit.q<HTMLCanvasElement>('image');
   const plotBox = kit.q('plot-box');
   const caption = kit.q('plot-caption');
-  const plot = new Plot(kit.q('plot'), { x: { label: 'ms', log: true }, y: { label: 'RMSE', log: true } });
+  const plot = new Plot(kit.q('plot'), { x: { label: 'ms', log: true }, y: { label: 'RMSE', log: true }, legendRows: 2 });
   kit.onDestroy(() => plot.destroy());
   const start = withPreset(DEFAULTS, presetOf(presets, root));
   let state = structuredClone(start);

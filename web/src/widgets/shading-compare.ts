@@ -77,7 +77,7 @@ export const mount: MountFn = (root, ctx) => {
   const grid = kit.q('grid');
   const controls = kit.q('controls');
   const caption = kit.q('plot-caption');
-  const plot = new Plot(kit.q('plot'), { x: { label: 'ms', log: true }, y: { label: 'RMSE', log: true }, height: 132 });
+  const plot = new Plot(kit.q('plot'), { x: { label: 'ms', log: true }, y: { label: 'RMSE', log: true }, height: 132, legendRows: 2 });
   kit.onDestroy(() => plot.destroy());
   let state = structuredClone(DEFAULTS);
   const snapshot = (): State => structuredClone(state);
