@@ -7,9 +7,11 @@ import { Dropped } from '../engine/client';
 import { withDefaultAt } from './link-state';
 import type { WidgetContext } from './registry';
 
-const CHROME = `<div class="widget-progress-row"><progress class="widget-progress" data-role="progress" max="1" value="0" hidden></progress>
-  <button type="button" class="widget-action" data-role="cancel" hidden aria-label="cancel the computation">cancel</button></div>
+// The progress bar lies over the status row's top margin and the cancel button sits in that row:
+// a computation that starts or ends moves nothing below them.
+const CHROME = `<div class="widget-progress-row"><progress class="widget-progress" data-role="progress" max="1" value="0" hidden></progress></div>
   <div class="widget-status-row"><div class="widget-status" data-role="status"></div>
+  <button type="button" class="widget-action" data-role="cancel" hidden aria-label="cancel the computation">cancel</button>
   <button type="button" class="widget-action" data-role="export" title="save the picture as PNG" aria-label="save the widget's picture as a PNG file">PNG</button></div>
   <div class="widget-error" data-role="error" role="alert" hidden></div>
   <div class="widget-notice" data-role="notice" hidden></div>`;

@@ -29,7 +29,7 @@ export interface ShadowSettings {
 
 /** The markup of the comparison and its plot. */
 export const SHADOWS_HTML = `<div class="dv-horizon" data-role="horizon-box">
-  <p class="dv-readout" data-role="horizon"></p>
+  <p class="dv-readout" data-role="horizon">Comparing the horizon map with the march…</p>
   <figure class="widget-plot"><div class="plot" data-role="horizon-plot"></div>
     <figcaption data-role="horizon-caption">shadow RMSE against the march, against ms, by azimuths k</figcaption></figure>
 </div>`;
