@@ -24,8 +24,8 @@ export function markedIndex(settings: number[], setting: number | undefined, nea
 
 export function curvesPanel(kit: Kit, ctx: WidgetContext, root: HTMLElement, id: string, plotCfg: NonNullable<Config['plot']>) {
   const curves: Record<string, Curve> = {};
-  // The legend holds about three entries a row: the x readout and a curve per experiment.
-  const legendRows = Math.ceil((plotCfg.experiments.length + 1) / 3);
+  // The legend holds about two entries a row: the x readout and a curve per experiment.
+  const legendRows = Math.ceil((plotCfg.experiments.length + 1) / 2);
   const plot = new Plot(kit.q('plot'), { x: { label: plotCfg.x, log: true }, y: { label: plotCfg.y, log: true }, height: 120, legendRows });
   kit.onDestroy(() => plot.destroy());
   let last: { params: Params; stats: Params } = { params: null, stats: null };
