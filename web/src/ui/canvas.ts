@@ -31,7 +31,17 @@ export function crispWhenMagnified(canvas: HTMLCanvasElement) {
   // larger afterwards, so the choice is made again whenever the shown size changes.
   if (!watched.has(canvas)) {
     watched.add(canvas);
-    const again = new ResizeObserver(() => crispWhenMagnified(canvas));
+    // An observer that observes keeps itself and its target alive: it lets go of the canvas
+    // once a widget that is gone has taken it out of the page (the size then drops to zero,
+    // which is reported).
+    const again = new ResizeObserver(() => {
+      if (!canvas.isConnected) {
+        again.disconnect();
+        watched.delete(canvas);
+        return;
+      }
+      crispWhenMagnified(canvas);
+    });
     try {
       again.observe(canvas, { box: 'device-pixel-content-box' });
     } catch {
