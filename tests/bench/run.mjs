@@ -385,7 +385,9 @@ try {
       try { peerFrame?.(true); } catch (e) { peer.error = String(e); peerFrame = null; }
     }
     return { one, all, peer, workers: engine.size };
-  }, { frames: Math.max(10, Math.round(FRAMES / 4)), base, raydef, bunny });
+    // 15 turns by default (60 frames of ours each way, 15 of the peer's, about 6 s): with 8, one
+    // slow stretch of the machine moved the peer's median by a quarter.
+  }, { frames: Math.max(10, Math.round(FRAMES / 2)), base, raydef, bunny });
   const rays = raydef.width * raydef.height;
   const rate = (o) => (o ? Math.round(rays / (o.median_ms / 1000)) : null);
   const best = (...o) => {
