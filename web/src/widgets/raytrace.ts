@@ -179,7 +179,7 @@ export function mountTracer(root: HTMLElement, ctx: WidgetContext, presets: Pres
     plot.set(
       curves.map((c, k) => {
         const mark = c.points.findIndex((p) => p.setting === e.setting);
-        return { label: c.name, colour: COLOURS[k % COLOURS.length], x: c.points.map((p) => p.seconds * 1e3), y: c.points.map((p) => p.error), mark: mark < 0 ? undefined : mark };
+        return { label: legendLabel(c.name, curves), colour: COLOURS[k % COLOURS.length], x: c.points.map((p) => p.seconds * 1e3), y: c.points.map((p) => p.error), mark: mark < 0 ? undefined : mark };
       }),
     );
     const c = curves[0];
@@ -293,3 +293,13 @@ export function mountTracer(root: HTMLElement, ctx: WidgetContext, presets: Pres
 }
 
 export const mount: MountFn = (root, ctx) => mountTracer(root, ctx, PRESETS).instance;
+
+/** A curve's name in the legend: without the words all the curves' names begin with
+ * (`trace-supersampling-jittered` beside `…-regular` is `jittered`), so that the legend keeps to
+ * the rows kept for it; the caption names the experiment. */
+function legendLabel(name: string, curves: Curve[]): string {
+  const words = curves.map((c) => c.name.split('-'));
+  let common = 0;
+  while (words.every((w) => w.length > common + 1 && w[common] === words[0][common])) common++;
+  return name.split('-').slice(common).join('-');
+}
