@@ -36,7 +36,12 @@ pub fn illum(args: &[&str]) -> std::process::Output {
 /// Runs `illum` expecting success and exactly one JSON object on stdout.
 pub fn json(args: &[&str]) -> serde_json::Value {
     let out = illum(args);
-    assert!(out.status.success(), "{args:?}");
+    // The arguments and what the run said, not only that it failed.
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     one_json(&out)
 }
 
