@@ -120,7 +120,7 @@ test.describe('shading-compare', () => {
     // The sphere ladder (7 settings) plus the current tessellation 10.
     await expect.poll(() => json(page, SC, 'data-curves'), { timeout: 30_000 }).toEqual({ flat: 8, gouraud: 8, phong: 8 });
     // The curves and their caption come after the first frame into the room kept for them: the
-    // controls stay where they were (once they moved by 40 px, and a click aimed at one missed).
+    // controls stay where they were (once they moved by up to 174 px, and a click aimed at one missed).
     const box1 = (await toggle.boundingBox())!;
     expect(Math.abs(box1.x - box0.x) + Math.abs(box1.y - box0.y)).toBeLessThan(1);
     expect(await json(page, SC, 'data-curve-marked')).toEqual(['flat', 'gouraud', 'phong']);

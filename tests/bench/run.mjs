@@ -326,7 +326,9 @@ try {
     const [w, h] = [raydef.width, raydef.height];
     // The three are measured in turns (a few frames of ours with one worker, as many with
     // every worker, one frame of the peer's, and again), so that a change in the machine's load
-    // during the run falls on all three alike instead of on whichever ran at that time.
+    // during the run falls on all three alike instead of on whichever ran at that time. 15 turns
+    // by default (60 frames of ours each way, 15 of the peer's): with 8, a slow stretch of the
+    // machine could move the peer's median by a quarter.
     const one = { frame: [], core: [] }, all = { frame: [], core: [] };
     async function ours(into, bands, keep) {
       const t0 = performance.now();
@@ -385,8 +387,6 @@ try {
       try { peerFrame?.(true); } catch (e) { peer.error = String(e); peerFrame = null; }
     }
     return { one, all, peer, workers: engine.size };
-    // 15 turns by default (60 frames of ours each way, 15 of the peer's, about 6 s): with 8, one
-    // slow stretch of the machine moved the peer's median by a quarter.
   }, { frames: Math.max(10, Math.round(FRAMES / 2)), base, raydef, bunny });
   const rays = raydef.width * raydef.height;
   const rate = (o) => (o ? Math.round(rays / (o.median_ms / 1000)) : null);

@@ -40,6 +40,8 @@ export interface PlotOptions {
 const INK = '#c9ccd3';
 /** The height of one row of uPlot's legend as our styles draw it (px). */
 const LEGEND_ROW_PX = 30;
+/** The plot's height when its options give none (px). */
+const HEIGHT_PX = 150;
 const GRID = 'rgba(201, 204, 211, 0.15)';
 
 export class Plot {
@@ -59,11 +61,11 @@ export class Plot {
     // frame, and a plot that then pushed the controls down (and the deck's fit to the screen
     // shrank the whole column) would move a button away from under a pointer on its way to it.
     const legend = this.options.legend === false ? 0 : LEGEND_ROW_PX * (this.options.legendRows ?? 1);
-    container.style.minHeight = `${this.size().height + legend}px`;
+    container.style.minHeight = `${(this.options.height ?? HEIGHT_PX) + legend}px`;
   }
 
   private size() {
-    return { width: Math.max(160, this.container.clientWidth || 260), height: this.options.height ?? 150 };
+    return { width: Math.max(160, this.container.clientWidth || 260), height: this.options.height ?? HEIGHT_PX };
   }
 
   /** Shows `series` (and `rules`); the plot is rebuilt only when the set of series changes. */
