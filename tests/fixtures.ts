@@ -109,3 +109,31 @@ export async function canvasHash(page: Page, selector: string): Promise<string> 
     return `${h1 >>> 0}:${h2}`;
   });
 }
+
+/** Watches, from the page's start, each widget's moment of `data-ready`: a picture canvas shown
+ * then (not a plot's, which fills in later by design) that has not a single painted pixel means
+ * the widget said ready before all its pictures were on screen. `blankAtReady` lists them. */
+export async function watchBlankAtReady(page: Page) {
+  await page.addInitScript(() => {
+    const blank: string[] = [];
+    (window as unknown as { blankAtReady: string[] }).blankAtReady = blank;
+    new MutationObserver((changes) => {
+      for (const c of changes) {
+        const el = c.target as HTMLElement;
+        if (el.dataset.ready !== 'true' || el.dataset.readyChecked) continue;
+        el.dataset.readyChecked = 'true';
+        for (const cv of el.querySelectorAll<HTMLCanvasElement>('canvas')) {
+          if (cv.closest('.uplot') || cv.offsetParent === null || cv.width === 0 || cv.height === 0) continue;
+          const g = cv.getContext('2d', { willReadFrequently: true });
+          if (!g) continue;
+          const d = g.getImageData(0, 0, cv.width, cv.height).data;
+          let painted = false;
+          for (let i = 3; i < d.length && !painted; i += 4) painted = d[i] > 0;
+          if (!painted) blank.push(`${el.dataset.widget}/${cv.dataset.role ?? cv.className}`);
+        }
+      }
+    }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-ready'] });
+  });
+}
+
+export const blankAtReady = (page: Page) => page.evaluate(() => (window as unknown as { blankAtReady: string[] }).blankAtReady);

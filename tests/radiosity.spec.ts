@@ -169,9 +169,20 @@ test('radiosity-matrix: a click selects a cell, and its row holds the solution',
 });
 
 test('radiosity-aspects: new rays change the stochastic picture, ε the links', async ({ page, problems }) => {
+  // Both pictures are on screen when the widget says it is ready (the stochastic one sets the
+  // seed it shows): what the seed was at the moment `data-ready` turned true is kept.
+  await page.addInitScript(() => {
+    new MutationObserver((changes) => {
+      for (const c of changes) {
+        const el = c.target as HTMLElement;
+        if (el.dataset.ready === 'true' && el.dataset.seedAtReady === undefined) el.dataset.seedAtReady = el.dataset.seed ?? 'none';
+      }
+    }).observe(document, { subtree: true, attributes: true, attributeFilter: ['data-ready'] });
+  });
   await page.goto('./#/96');
   const root = page.locator('[data-widget=radiosity-aspects]');
-  await expect(root).toHaveAttribute('data-seed', /\d/);
+  await expect(root).toHaveAttribute('data-ready', 'true');
+  await expect(root).toHaveAttribute('data-seed-at-ready', /^\d+$/);
   const pic = '[data-widget=radiosity-aspects] canvas[data-role=stochastic]';
   const before = await canvasHash(page, pic);
   await root.locator('button[data-param=reroll]').click();

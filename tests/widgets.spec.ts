@@ -1,4 +1,4 @@
-import { test, expect, slides, atSlide, distinctColours, canvasHash } from './fixtures';
+import { test, expect, slides, atSlide, distinctColours, canvasHash, settled, watchBlankAtReady, blankAtReady } from './fixtures';
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 
@@ -12,6 +12,7 @@ for (const s of slides.filter((s) => s.widgets.length > 0)) {
   // fits the 1280×720 screen without scrolling, and that axe-core finds no serious or critical
   // accessibility violation on it, widgets included. (The phone's 360×640 is in layout.spec.)
   test(`slide ${s.n} (${s.title}): every widget becomes ready with a non-constant canvas; it fits 1280×720; axe finds nothing serious`, async ({ page, problems }) => {
+    await watchBlankAtReady(page);
     await page.goto(`./#/${s.n}`);
     await atSlide(page, s.n);
     for (const id of s.widgets) {
@@ -30,6 +31,8 @@ for (const s of slides.filter((s) => s.widgets.length > 0)) {
       for (let k = 0; k < canvases.length; k++) most = Math.max(most, await distinctColours(page, `[data-widget="${id}"] canvas >> nth=${k}`));
       expect(most).toBeGreaterThan(16);
     }
+    // Ready means every picture is on screen: none was still blank at that moment.
+    expect(await blankAtReady(page)).toEqual([]);
     // The fit runs on the next frames after the widgets change size (a plot or a status line
     // may arrive after the ready signal), so the page gets a few seconds to settle.
     const size = () => page.evaluate(() => ({ w: document.documentElement.scrollWidth, h: document.documentElement.scrollHeight }));
@@ -100,16 +103,18 @@ test('dragging on the image moves the light', async ({ page }) => {
   await expect(page.locator(W)).toHaveAttribute('data-ready', 'true');
   const light0 = JSON.parse((await page.locator(W).getAttribute('data-state'))!).light;
   const before = await canvasHash(page, IMG);
+  await settled(page.locator(W));
   const box = (await page.locator(IMG).boundingBox())!;
   await page.mouse.move(box.x + box.width * 0.5, box.y + box.height * 0.5);
   await page.mouse.down();
   for (let i = 1; i <= 10; i++) await page.mouse.move(box.x + box.width * (0.5 + i * 0.03), box.y + box.height * (0.5 + i * 0.02));
   await page.mouse.up();
-  await expect.poll(async () => JSON.parse((await page.locator(W).getAttribute('data-state'))!).light).not.toEqual(light0);
-  const light = JSON.parse((await page.locator(W).getAttribute('data-state'))!).light as number[];
-  // Dragged right and down: the light comes from the lower right.
-  expect(light[0]).toBeGreaterThan(0.2);
-  expect(light[1]).toBeLessThan(-0.1);
+  // Dragged right and down: the light comes from the lower right. (The state shown passes
+  // through the drag's earlier points first, so the last one is waited for.)
+  const light = async () => JSON.parse((await page.locator(W).getAttribute('data-state'))!).light as number[];
+  await expect.poll(light).not.toEqual(light0);
+  await expect.poll(async () => (await light())[0]).toBeGreaterThan(0.2);
+  expect((await light())[1]).toBeLessThan(-0.1);
   await expect.poll(() => canvasHash(page, IMG)).not.toBe(before);
 });
 

@@ -117,6 +117,7 @@ export function widget(id: string, cfg: Config): MountFn {
     const params = () => split(cfg, state).core;
     let generation = 0;
     let presets: PresetControl<Params> | null = null;
+    let extrasShown: Promise<void> = Promise.resolve();
     const extras = mountExtras(kit, ctx, root, cfg.extras, {
       get: () => state,
       set: (k, v, redraw) => {
@@ -147,7 +148,10 @@ export function widget(id: string, cfg: Config): MountFn {
       if (stage < stages - 1) parts.push(`preview ${stage + 1} of ${stages - 1}, refining…`);
       kit.status(parts.filter(Boolean).join(' · '));
       if (stage === stages - 1) {
-        kit.frame(ms, structuredClone(state));
+        // The first frame also waits for the extras' first pictures and tables, so that the
+        // ready signal means everything is on screen.
+        await extrasShown;
+        if (gen === generation) kit.frame(ms, structuredClone(state));
       }
       return true;
     }
@@ -214,7 +218,8 @@ export function widget(id: string, cfg: Config): MountFn {
       kit.showProblems(restored.problems);
       build();
       extras.sync();
-      await Promise.all([render(), extras.update()]);
+      extrasShown = extras.update();
+      await Promise.all([render(), extrasShown]);
       void curves.update(params());
     })();
     void ready;

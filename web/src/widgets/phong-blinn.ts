@@ -134,8 +134,10 @@ export const mount: MountFn = (root, ctx) => {
     state = { ...restored.params, probe: ok ? (p as [number, number]) : state.probe };
     kit.showProblems([...restored.problems, ...(p !== undefined && !ok ? [`probe: must be two pixel coordinates [x, y] (kept the default ${JSON.stringify(state.probe)})`] : [])]);
     build();
+    // The vectors' figure first (a small picture): the frame's ready signal then means that
+    // every picture is on screen.
+    await probe();
     void loop.changed(false);
-    void probe();
   })();
 
   return { state: () => structuredClone(state), destroy: () => kit.destroy() };

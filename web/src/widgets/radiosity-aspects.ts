@@ -56,15 +56,17 @@ export const mount: MountFn = (root, ctx) => {
   let curve: Curve | null = null;
   let receiverSel: HTMLSelectElement | null = null;
 
-  async function showHierarchical() {
+  // Each picture marks a frame of its own once the widget is up; the first frame waits for both,
+  // so that `data-ready` means every picture is on screen.
+  async function showHierarchical(mark = true): Promise<boolean> {
     const t0 = performance.now();
     const s = await solve(kit, 'radiosity-aspects:hierarchical-solve', linksOf(state).solve);
-    if (!s) return;
+    if (!s) return false;
     const [pic, l] = await Promise.all([
       render(kit, 'radiosity-aspects:hierarchical', hierarchical(state), SIDE),
       kit.call(ctx.engine.trace<LinksAnswer>('radiosity-aspects:links', LINKS.name, linksOf(state), AFFINITY)),
     ]);
-    if (!pic || !l) return;
+    if (!pic || !l) return false;
     putImage(kit.q<HTMLCanvasElement>('image'), pic.images[0]);
     drawLinks(kit.q<HTMLCanvasElement>('links'), l, SIDE);
     if (receiverSel && receiverSel.options.length <= 1) {
@@ -74,21 +76,23 @@ export const mount: MountFn = (root, ctx) => {
     kit.q('links-caption').textContent = `hierarchical radiosity, ε = ${state.epsilon}: its leaves and ${state.receiver || 'all'} links`;
     kit.q('note').textContent = `${linksText(l, state.receiver)} ${summaryText(s)}.`;
     root.dataset.links = String(l.lines.length);
-    kit.frame(performance.now() - t0, snapshot());
+    if (mark) kit.frame(performance.now() - t0, snapshot());
+    return true;
   }
 
-  async function showStochastic() {
+  async function showStochastic(mark = true): Promise<boolean> {
     const t0 = performance.now();
     const view = stochastic(state);
     const s = await solve(kit, 'radiosity-aspects:stochastic-solve', view.solve);
-    if (!s) return;
+    if (!s) return false;
     const pic = await render(kit, 'radiosity-aspects:stochastic', view, SIDE);
-    if (!pic) return;
+    if (!pic) return false;
     putImage(kit.q<HTMLCanvasElement>('stochastic'), pic.images[0]);
     kit.q('stochastic-caption').textContent = `stochastic radiosity: ${state.rays.toLocaleString('en')} rays per iteration, seed ${state.seed}, ${s.iterations} iterations`;
     root.dataset.seed = String(state.seed);
     redrawPlot();
-    kit.frame(performance.now() - t0, snapshot());
+    if (mark) kit.frame(performance.now() - t0, snapshot());
+    return true;
   }
 
   function redrawPlot() {
@@ -130,7 +134,10 @@ export const mount: MountFn = (root, ctx) => {
   startFromLink(kit, DEFAULTS, read, CORE, (restored) => {
     state = restored;
     build();
-    void showHierarchical().then(showStochastic);
+    const t0 = performance.now();
+    void (async () => {
+      if ((await showHierarchical(false)) && (await showStochastic(false))) kit.frame(performance.now() - t0, snapshot());
+    })();
     void kit.call(ctx.engine.experiment('radiosity-aspects:noise', NOISE.name, {}, (c) => ((curve = c), redrawPlot()))).then((c) => {
       if (c) curve = c;
       redrawPlot();
