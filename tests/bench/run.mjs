@@ -381,12 +381,16 @@ try {
     for (let i = 0; i < 3; i++) (await ours(one, 1, false), await ours(all, 'auto', false));
     try { peerFrame?.(false); } catch (e) { peer.error = String(e); peerFrame = null; }
     const turns = Math.max(3, Math.round(frames / 4));
+    // Each turn's frames, for the ratio of ours to the peer's within a turn.
+    const byTurn = [];
     for (let turn = 0; turn < turns; turn++) {
+      const [a, b] = [one.frame.length, all.frame.length];
       for (let i = 0; i < 4; i++) await ours(one, 1, true);
       for (let i = 0; i < 4; i++) await ours(all, 'auto', true);
       try { peerFrame?.(true); } catch (e) { peer.error = String(e); peerFrame = null; }
+      byTurn.push({ one: one.frame.slice(a), all: all.frame.slice(b), peer: peer.frame[peer.frame.length - 1] ?? null });
     }
-    return { one, all, peer, workers: engine.size };
+    return { one, all, peer, byTurn, workers: engine.size };
   }, { frames: Math.max(10, Math.round(FRAMES / 2)), base, raydef, bunny });
   const rays = raydef.width * raydef.height;
   const rate = (o) => (o ? Math.round(rays / (o.median_ms / 1000)) : null);
@@ -394,6 +398,15 @@ try {
     const [a, b, p] = o.map((x) => (x ? Math.round(rays / (x.min_ms / 1000)) : null));
     const ratio = (x) => (x && p ? Math.round((x / p) * 100) / 100 : null);
     return { best_one_worker_rays_per_second: a, best_all_workers_rays_per_second: b, best_three_mesh_bvh_rays_per_second: p, best_ratio_one_worker: ratio(a), best_ratio_all_workers: ratio(b) };
+  };
+  // Ours against the peer turn by turn (the peer's frame over the median of ours in the same
+  // turn, about half a second apart at most), then the median over the turns: a load that comes
+  // and goes over seconds falls on both sides of each ratio.
+  const paired = (turns) => {
+    const med = (v) => [...v].sort((x, y) => x - y)[Math.floor(v.length / 2)];
+    const ratios = (k) => turns.filter((t) => t.peer && t[k].length).map((t) => t.peer / med(t[k]));
+    const r = (k) => (ratios(k).length ? Math.round(med(ratios(k)) * 100) / 100 : null);
+    return { paired_ratio_one_worker: r('one'), paired_ratio_all_workers: r('all'), turns: turns.map((t) => ({ one_ms: t.one.map((x) => Math.round(x * 100) / 100), all_ms: t.all.map((x) => Math.round(x * 100) / 100), peer_ms: t.peer && Math.round(t.peer * 10) / 10 })) };
   };
   const [one, all, peerCast] = [summary(cast.one.frame), summary(cast.all.frame), summary(cast.peer.frame)];
   figures.raycast = {
@@ -416,6 +429,7 @@ try {
     ratio_all_workers: rate(all) && rate(peerCast) ? Math.round((rate(all) / rate(peerCast)) * 100) / 100 : null,
     // On a shared machine the median carries other processes' load: the best frames too.
     ...best(one, all, peerCast),
+    ...paired(cast.byTurn),
   };
   const m = (v) => (v ? (v / 1e6).toFixed(2) : '—');
   say(`ray casting the bunny, ${rays} rays of raydef.json (${cast.one.hits} hits, ${cast.one.structure}): one worker ${m(rate(one))} Mrays/s (${fmt(one)} frames), ` +
