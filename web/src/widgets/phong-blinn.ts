@@ -137,6 +137,7 @@ export const mount: MountFn = (root, ctx) => {
     // The vectors' figure first (a small picture): the frame's ready signal then means that
     // every picture is on screen.
     await probe();
+    if (kit.destroyed) return;
     void loop.changed(false);
   })();
 

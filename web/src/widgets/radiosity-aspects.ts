@@ -136,7 +136,10 @@ export const mount: MountFn = (root, ctx) => {
     build();
     const t0 = performance.now();
     void (async () => {
-      if ((await showHierarchical(false)) && (await showStochastic(false))) kit.frame(performance.now() - t0, snapshot());
+      // Both are asked for even when a newer request replaced the first (that one marks its
+      // own frame).
+      const hierarchicalShown = await showHierarchical(false);
+      if ((await showStochastic(false)) && hierarchicalShown) kit.frame(performance.now() - t0, snapshot());
     })();
     void kit.call(ctx.engine.experiment('radiosity-aspects:noise', NOISE.name, {}, (c) => ((curve = c), redrawPlot()))).then((c) => {
       if (c) curve = c;
