@@ -117,11 +117,12 @@ export async function watchBlankAtReady(page: Page) {
   await page.addInitScript(() => {
     const blank: string[] = [];
     (window as unknown as { blankAtReady: string[] }).blankAtReady = blank;
+    const checked = new WeakSet<Element>();
     new MutationObserver((changes) => {
       for (const c of changes) {
         const el = c.target as HTMLElement;
-        if (el.dataset.ready !== 'true' || el.dataset.readyChecked) continue;
-        el.dataset.readyChecked = 'true';
+        if (el.dataset.ready !== 'true' || checked.has(el)) continue;
+        checked.add(el);
         for (const cv of el.querySelectorAll<HTMLCanvasElement>('canvas')) {
           if (cv.closest('.uplot') || cv.offsetParent === null || cv.width === 0 || cv.height === 0) continue;
           const g = cv.getContext('2d', { willReadFrequently: true });

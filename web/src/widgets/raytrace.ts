@@ -176,10 +176,11 @@ export function mountTracer(root: HTMLElement, ctx: WidgetContext, presets: Pres
   function redrawPlot() {
     const e = experimentsOf(state);
     if (!e || !curves.length) return;
+    const labels = legendLabels(curves);
     plot.set(
       curves.map((c, k) => {
         const mark = c.points.findIndex((p) => p.setting === e.setting);
-        return { label: legendLabel(c.name, curves), colour: COLOURS[k % COLOURS.length], x: c.points.map((p) => p.seconds * 1e3), y: c.points.map((p) => p.error), mark: mark < 0 ? undefined : mark };
+        return { label: labels[k], colour: COLOURS[k % COLOURS.length], x: c.points.map((p) => p.seconds * 1e3), y: c.points.map((p) => p.error), mark: mark < 0 ? undefined : mark };
       }),
     );
     const c = curves[0];
@@ -294,12 +295,12 @@ export function mountTracer(root: HTMLElement, ctx: WidgetContext, presets: Pres
 
 export const mount: MountFn = (root, ctx) => mountTracer(root, ctx, PRESETS).instance;
 
-/** A curve's name in the legend: without the words all the curves' names begin with
+/** The curves' names in the legend: without the words they all begin with
  * (`trace-supersampling-jittered` beside `…-regular` is `jittered`), so that the legend keeps to
  * the rows kept for it; the caption names the experiment. */
-function legendLabel(name: string, curves: Curve[]): string {
+function legendLabels(curves: Curve[]): string[] {
   const words = curves.map((c) => c.name.split('-'));
   let common = 0;
   while (words.every((w) => w.length > common + 1 && w[common] === words[0][common])) common++;
-  return name.split('-').slice(common).join('-');
+  return words.map((w) => w.slice(common).join('-'));
 }
