@@ -324,20 +324,24 @@ try {
   const cast = await page.evaluate(async ({ frames, base, raydef, bunny }) => {
     const engine = window.illum.engine;
     const [w, h] = [raydef.width, raydef.height];
-    // The three are measured in turns (a few frames of ours with one worker, as many with
-    // every worker, one frame of the peer's, and again), so that a change in the machine's load
-    // during the run falls on all three alike instead of on whichever ran at that time. 15 turns
-    // by default (60 frames of ours each way, 15 of the peer's): with 8, a slow stretch of the
-    // machine could move the peer's median by a quarter.
-    const one = { frame: [], core: [] }, all = { frame: [], core: [] };
+    // The three are measured in turns, so that a change in the machine's load during the run
+    // falls on all three alike instead of on whichever ran at that time. A turn is four rounds
+    // of: a frame of ours with one worker, one with every worker, and a quarter of the peer's
+    // frame (a quarter of the rays); the peer's frame of the turn is the sum of its quarters.
+    // (With the peer's whole frame after four of ours each way, a turn took half a second, and
+    // the machine's slow stretches often began or ended within one: ours could be measured
+    // slow and the peer fast in the same turn, by up to 1.5×.) 15 turns by default (60 frames
+    // of ours each way, 15 of the peer's): with 8, a slow stretch could move the peer's median
+    // by a quarter.
+    const one = { frame: [], core: [], bands_ms: [], band_ends: [] }, all = { frame: [], core: [], bands_ms: [], band_ends: [] };
     async function ours(into, bands, keep) {
       const t0 = performance.now();
       const last = await engine.render('bench-raycast', 'raycast', {}, w, h, { bands });
-      if (keep) (into.frame.push(performance.now() - t0), into.core.push(last.coreMs));
+      if (keep) (into.frame.push(performance.now() - t0), into.core.push(last.coreMs), into.bands_ms.push(last.bandMs), into.band_ends.push(last.bandRows.map((b) => b[1])));
       Object.assign(into, { hits: last.stats.work.hits, tests: last.stats.work.tests, structure: last.stats.structure, bands: last.bands });
     }
     const peer = { frame: [], hits: 0, build_ms: null, error: null };
-    let peerFrame = null;
+    let peerQuarter = null;
     try {
       const THREE = await import(`${base}three/three.module.js`);
       const { MeshBVH } = await import(`${base}three-mesh-bvh/index.module.js`);
@@ -363,32 +367,55 @@ try {
         }
       }
       const ray = new THREE.Ray(new THREE.Vector3(...c.position), new THREE.Vector3());
-      peerFrame = (keep) => {
+      // Quarter `q` of the peer's frame (rays q·n/4 to (q+1)·n/4 in the definition's order):
+      // its milliseconds and hits.
+      peerQuarter = (q) => {
         let hits = 0;
+        const [from, to] = [(q * w * h) / 4, ((q + 1) * w * h) / 4];
         const t1 = performance.now();
-        for (let k = 0; k < w * h; k++) {
+        for (let k = from; k < to; k++) {
           ray.origin.set(c.position[0], c.position[1], c.position[2]);
           ray.direction.set(dirs[3 * k], dirs[3 * k + 1], dirs[3 * k + 2]);
           if (bvh.raycastFirst(ray, THREE.DoubleSide)) hits++;
         }
-        if (keep) peer.frame.push(performance.now() - t1);
-        peer.hits = hits;
+        return [performance.now() - t1, hits];
       };
     } catch (e) {
       peer.error = String(e);
     }
-    // Warm-up: three frames of ours each way and one of the peer's, not kept.
-    for (let i = 0; i < 3; i++) (await ours(one, 1, false), await ours(all, 'auto', false));
-    try { peerFrame?.(false); } catch (e) { peer.error = String(e); peerFrame = null; }
+    // One round of a turn; the peer's quarter is `null` once the peer has failed.
+    const quarter = (q) => {
+      if (!peerQuarter) return null;
+      try {
+        return peerQuarter(q);
+      } catch (e) {
+        peer.error = String(e);
+        peerQuarter = null;
+        return null;
+      }
+    };
+    async function turn(keep) {
+      const [a, b] = [one.frame.length, all.frame.length];
+      let [ms, hits] = [0, 0];
+      for (let q = 0; q < 4; q++) {
+        await ours(one, 1, keep);
+        await ours(all, 'auto', keep);
+        const r = quarter(q);
+        if (r) (ms += r[0], hits += r[1]);
+      }
+      if (!peerQuarter) return null;
+      peer.hits = hits;
+      if (keep) peer.frame.push(ms);
+      return { one: one.frame.slice(a), all: all.frame.slice(b), oneCore: one.core.slice(a), allCore: all.core.slice(b), allBands: all.bands_ms.slice(b), allEnds: all.band_ends.slice(b), peer: keep ? ms : null };
+    }
+    // Warm-up: one turn, not kept.
+    await turn(false);
     const turns = Math.max(3, Math.round(frames / 4));
     // Each turn's frames, for the ratio of ours to the peer's within a turn.
     const byTurn = [];
-    for (let turn = 0; turn < turns; turn++) {
-      const [a, b] = [one.frame.length, all.frame.length];
-      for (let i = 0; i < 4; i++) await ours(one, 1, true);
-      for (let i = 0; i < 4; i++) await ours(all, 'auto', true);
-      try { peerFrame?.(true); } catch (e) { peer.error = String(e); peerFrame = null; }
-      byTurn.push({ one: one.frame.slice(a), all: all.frame.slice(b), peer: peer.frame[peer.frame.length - 1] ?? null });
+    for (let t = 0; t < turns; t++) {
+      const r = await turn(true);
+      byTurn.push(r ?? { one: one.frame.slice(-4), all: all.frame.slice(-4), oneCore: one.core.slice(-4), allCore: all.core.slice(-4), allBands: all.bands_ms.slice(-4), allEnds: all.band_ends.slice(-4), peer: null });
     }
     return { one, all, peer, byTurn, workers: engine.size };
   }, { frames: Math.max(10, Math.round(FRAMES / 2)), base, raydef, bunny });
@@ -406,7 +433,7 @@ try {
     const med = (v) => [...v].sort((x, y) => x - y)[Math.floor(v.length / 2)];
     const ratios = (k) => turns.filter((t) => t.peer && t[k].length).map((t) => t.peer / med(t[k]));
     const r = (k) => (ratios(k).length ? Math.round(med(ratios(k)) * 100) / 100 : null);
-    return { paired_ratio_one_worker: r('one'), paired_ratio_all_workers: r('all'), turns: turns.map((t) => ({ one_ms: t.one.map((x) => Math.round(x * 100) / 100), all_ms: t.all.map((x) => Math.round(x * 100) / 100), peer_ms: t.peer && Math.round(t.peer * 10) / 10 })) };
+    return { paired_ratio_one_worker: r('one'), paired_ratio_all_workers: r('all'), turns: turns.map((t) => ({ one_ms: t.one.map((x) => Math.round(x * 100) / 100), all_ms: t.all.map((x) => Math.round(x * 100) / 100), one_core_ms: t.oneCore.map((x) => Math.round(x * 100) / 100), all_core_ms: t.allCore.map((x) => Math.round(x * 100) / 100), all_band_ms: t.allBands.map((f) => f.map((x) => Math.round(x * 10) / 10)), all_band_ends: t.allEnds, peer_ms: t.peer && Math.round(t.peer * 10) / 10 })) };
   };
   const [one, all, peerCast] = [summary(cast.one.frame), summary(cast.all.frame), summary(cast.peer.frame)];
   figures.raycast = {

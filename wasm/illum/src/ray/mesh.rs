@@ -156,7 +156,7 @@ pub fn triangle_hit(
     h: &TriangleHit<f64>,
     primitive: u32,
 ) -> Hit {
-    let [b0, b1, b2] = h.barycentric;
+    let [b0, b1, b2] = h.barycentric();
     Hit::at_point(
         ray,
         h.t,

@@ -46,7 +46,8 @@ pub fn intersect<V: Vector>(
     let t = e2.dot(q) * inv;
     (t > t_min && t < t_max && t.is_finite()).then_some(TriangleHit {
         t,
-        barycentric: [one - b1 - b2, b1, b2],
+        weights: [one - b1 - b2, b1, b2],
+        sum: one,
     })
 }
 
@@ -61,7 +62,7 @@ mod tests {
         let r = Ray64::new(DVec3::new(0.25, 0.25, 5.0), -DVec3::Z).unwrap();
         let h = intersect(&r, DVec3::ZERO, DVec3::X, DVec3::Y, 0.0, f64::INFINITY).unwrap();
         assert_eq!(h.t, 5.0);
-        assert_eq!(h.barycentric, [0.5, 0.25, 0.25]);
+        assert_eq!(h.barycentric(), [0.5, 0.25, 0.25]);
         let par = Ray64::new(DVec3::new(0.25, 0.25, 0.0), DVec3::X).unwrap();
         assert!(intersect(&par, DVec3::ZERO, DVec3::X, DVec3::Y, 0.0, f64::INFINITY).is_none());
     }

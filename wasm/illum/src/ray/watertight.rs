@@ -58,8 +58,26 @@ pub struct Sheared<R> {
 pub struct TriangleHit<R> {
     /// The ray parameter, in units of the ray's direction.
     pub t: R,
-    /// Barycentric weights of vertices 0, 1, 2 (summing to 1 up to rounding).
-    pub barycentric: [R; 3],
+    /// The weights of vertices 0, 1, 2 before their division by `sum` (the watertight test's
+    /// edge functions `U, V, W` and their sum; a test with the weights at hand gives them with
+    /// `sum` 1). Only the nearest of the candidates a ray meets is ever asked for its
+    /// barycentrics, so the divisions wait until then.
+    pub weights: [R; 3],
+    pub sum: R,
+}
+
+impl<R: Real> TriangleHit<R> {
+    /// Barycentric weights of vertices 0, 1, 2 (summing to 1 up to rounding). A sum of 0 (a
+    /// triangle far below the precision's resolution in ray space, hit by exact signs) gives
+    /// the centroid's.
+    pub fn barycentric(&self) -> [R; 3] {
+        if self.sum != R::ZERO {
+            self.weights.map(|x| x / self.sum)
+        } else {
+            let third = R::ONE / (R::TWO + R::ONE);
+            [third; 3]
+        }
+    }
 }
 
 impl<V: Vector> WatertightRay<V> {
@@ -201,18 +219,18 @@ fn inside_or_on_edges<R: Real>(
         }
     }
     let det = u + v + w;
-    let (t, bary) = if det != R::ZERO {
-        let t = (u * a.z + v * b.z + w * c.z) / det;
-        (t, [u / det, v / det, w / det])
+    let t = if det != R::ZERO {
+        (u * a.z + v * b.z + w * c.z) / det
     } else {
         // Inside by exact signs, yet every edge function rounded to 0: a triangle far below the
         // precision's resolution in ray space. Any of its points is as good: use the centroid.
         let third = R::ONE / (R::TWO + R::ONE);
-        ((a.z + b.z + c.z) * third, [third, third, third])
+        (a.z + b.z + c.z) * third
     };
     (t > t_min && t < t_max && t.is_finite()).then_some(TriangleHit {
         t,
-        barycentric: bary,
+        weights: [u, v, w],
+        sum: det,
     })
 }
 
@@ -329,6 +347,23 @@ mod tests {
     use glam::{DVec3, Vec3};
 
     #[test]
+    fn barycentrics_are_the_weights_over_their_sum() {
+        let h = TriangleHit {
+            t: 1.0,
+            weights: [-6.0, -3.0, -3.0],
+            sum: -12.0,
+        };
+        assert_eq!(h.barycentric(), [0.5, 0.25, 0.25]);
+        // A sum of 0 (every edge function rounded to 0): the centroid, finite.
+        let h = TriangleHit {
+            t: 1.0,
+            weights: [0.0f64; 3],
+            sum: 0.0,
+        };
+        assert_eq!(h.barycentric(), [1.0 / 3.0; 3]);
+    }
+
+    #[test]
     fn centre_hit_and_barycentrics() {
         let r = Ray64::new(DVec3::new(0.25, 0.25, 5.0), -DVec3::Z).unwrap();
         let w = WatertightRay::new(&r);
@@ -336,7 +371,7 @@ mod tests {
             .intersect(DVec3::ZERO, DVec3::X, DVec3::Y, 0.0, f64::INFINITY)
             .unwrap();
         assert_eq!(h.t, 5.0);
-        assert_eq!(h.barycentric, [0.5, 0.25, 0.25]);
+        assert_eq!(h.barycentric(), [0.5, 0.25, 0.25]);
         // Either winding is hit.
         assert!(w
             .intersect(DVec3::ZERO, DVec3::Y, DVec3::X, 0.0, f64::INFINITY)

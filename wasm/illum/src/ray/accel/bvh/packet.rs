@@ -76,8 +76,11 @@ struct Lanes {
     c_near_hi: [f32; 3],
     c_far_lo: [f32; 3],
     t_min_lo: f32,
-    /// The largest of the rays' limits.
+    /// The largest of the rays' limits, as of the last [`Lanes::refresh`] (until then an upper
+    /// bound of them, which keeps the interval test conservative).
     limit_hi: f32,
+    /// A limit came down since `limit_hi` was worked out.
+    stale: bool,
     /// Each ray's `t` of the scaled direction per `t`.
     per_t: [f64; PACKET],
 }
@@ -167,6 +170,7 @@ impl Lanes {
             c_far_lo: [0, 1, 2].map(|k| lo(|g| c_far[g][k])),
             t_min_lo: lo(|g| t_min4[g]),
             limit_hi: hi(|g| limit[g]),
+            stale: false,
             inv,
             c_near,
             c_far,
@@ -233,8 +237,19 @@ impl Lanes {
         let lane = &mut self.limit[i / 4][i % 4];
         if t < *lane {
             *lane = t;
+            self.stale = true;
+        }
+    }
+
+    /// Works out the largest limit again after limits came down. Done before the next inner
+    /// node's interval test rather than at each lowered limit: a leaf often lowers the limits of
+    /// many of its rays, and reading the lanes back as vectors right after writing one of them
+    /// cost about a tenth of a frame (natively, measured by perf).
+    fn refresh(&mut self) {
+        if self.stale {
             let all = (1..GROUPS).fold(self.limit[0], |m, g| m.max(self.limit[g]));
             self.limit_hi = all.max_element();
+            self.stale = false;
         }
     }
 
@@ -340,6 +355,7 @@ impl<P: Primitives> Bvh<P> {
             }
             let node = &self.nodes[e.child as usize];
             tests += node.boxes();
+            lanes.refresh();
             let (bound, mut may) = lanes.interval(node);
             let bound = bound.to_array();
             // The children some ray enters, pushed farthest first (by the bound of their
