@@ -196,9 +196,10 @@ fn raycast(session: &mut Session, p: Raycast, screen: &Screen) -> Result<Rendere
             }
         }
         found.clear();
+        // Only `t`, the triangle and the normal are drawn: the hits cut down to those.
         scene
             .value
-            .closest_hits(&rays, 0.0, f64::INFINITY, &mut counts, &mut found);
+            .closest_briefs(&rays, 0.0, f64::INFINITY, &mut counts, &mut found);
         for ((&(col, row), ray), hit) in pixels.iter().zip(&rays).zip(&found) {
             let rgb = match hit {
                 Some(h) => {

@@ -54,9 +54,7 @@ impl Hit {
         uv: Option<DVec2>,
     ) -> Hit {
         let point = if point.is_finite() { point } else { ray.at(t) };
-        let normal = normal
-            .try_normalize()
-            .unwrap_or_else(|| -ray.direction.normalize_or(DVec3::Z));
+        let normal = Hit::unit_normal(ray, normal);
         Hit {
             t,
             point,
@@ -66,6 +64,15 @@ impl Hit {
             primitive,
             uv,
         }
+    }
+
+    /// `normal` made a unit vector; a zero or non-finite one becomes the unit vector against
+    /// the ray (what every hit's normal is, see [`Hit::new`]).
+    #[inline]
+    pub fn unit_normal(ray: &Ray64, normal: DVec3) -> DVec3 {
+        normal
+            .try_normalize()
+            .unwrap_or_else(|| -ray.direction.normalize_or(DVec3::Z))
     }
 }
 

@@ -8,7 +8,7 @@
 use glam::DVec3;
 use illum::ray::accel::bvh::packet::TILE;
 use illum::ray::accel::raydef::{bunny, RayDef, BUNNY_HITS};
-use illum::ray::accel::{Accelerated, Aggregate, Structure};
+use illum::ray::accel::{Accelerated, Aggregate, BriefHit, Structure};
 use illum::ray::counts::Counts;
 use illum::ray::{
     any_hit, closest_hit, Aabb, Csg, Hit, Plane, Quadric, Ray64, Shape, Solid, Sphere,
@@ -93,6 +93,20 @@ fn packets_agree(a: &Accelerated, rays: &[Ray64], want: &[Option<Hit>], what: &s
         assert_eq!(got.len(), rays.len());
         for (k, &i) in order.iter().enumerate() {
             assert_eq!(got[k], want[i], "{what}: ray {i} in a packet ({label})");
+        }
+        // The brief hits carry the full hits' numbers.
+        let mut brief = Vec::new();
+        a.closest_briefs(
+            &group,
+            0.0,
+            f64::INFINITY,
+            &mut Counts::default(),
+            &mut brief,
+        );
+        assert_eq!(brief.len(), rays.len());
+        for (k, &i) in order.iter().enumerate() {
+            let full = want[i].as_ref().map(BriefHit::from);
+            assert_eq!(brief[k], full, "{what}: ray {i}'s brief hit ({label})");
         }
     }
     let group: Vec<Ray64> = by_octant.iter().map(|&i| rays[i]).collect();
@@ -222,6 +236,21 @@ fn raydef_packets_give_every_ray_its_own_hit() {
             assert_eq!(got[j], alone[k], "ray {k}");
         }
         assert_eq!(got.iter().filter(|h| h.is_some()).count(), BUNNY_HITS);
+        let mut brief = Vec::new();
+        a.closest_briefs(
+            &group,
+            0.0,
+            f64::INFINITY,
+            &mut Counts::default(),
+            &mut brief,
+        );
+        for (j, &k) in order.iter().enumerate() {
+            assert_eq!(
+                brief[j],
+                alone[k].as_ref().map(BriefHit::from),
+                "ray {k}'s brief hit"
+            );
+        }
         // The packets test about as many triangles as the rays alone (they enter the same
         // leaves; only the order, and so the limits met on the way, can differ).
         let tests = c.primitive_tests() as f64 / rays.len() as f64;

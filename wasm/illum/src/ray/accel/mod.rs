@@ -47,6 +47,7 @@ use super::ray::Ray64;
 use super::shape::{self, Shape};
 use super::watertight::TriangleHit;
 use crate::error::Error;
+use glam::DVec3;
 use serde::{Deserialize, Serialize};
 
 /// A set of primitives searched as one: what a tracer asks of its scene.
@@ -70,6 +71,19 @@ pub trait Aggregate {
     ) {
         one_by_one(self, rays, t_min, t_max, counts, out);
     }
+
+    /// [`Aggregate::closest_hits`] with each hit cut down to a [`BriefHit`] (the same numbers;
+    /// a structure that can skip the rest of the hit does).
+    fn closest_briefs(
+        &self,
+        rays: &[Ray64],
+        t_min: f64,
+        t_max: f64,
+        counts: &mut Counts,
+        out: &mut Vec<Option<BriefHit>>,
+    ) {
+        one_by_one_brief(self, rays, t_min, t_max, counts, out);
+    }
 }
 
 /// The nearest hit of each of `rays` by [`Aggregate::closest_hit`], ray by ray, appended to
@@ -86,6 +100,45 @@ pub fn one_by_one<A: Aggregate + ?Sized>(
         rays.iter()
             .map(|r| scene.closest_hit(r, t_min, t_max, counts)),
     );
+}
+
+/// The part of a [`Hit`] a picture of primary rays needs: where along the ray, what was hit,
+/// and the unit normal there (the same numbers as the full hit's). What
+/// [`Aggregate::closest_briefs`] gives, without the point, the surface parameters and the side
+/// a full hit also works out.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct BriefHit {
+    pub t: f64,
+    pub object: u32,
+    pub primitive: u32,
+    pub normal: DVec3,
+}
+
+impl From<&Hit> for BriefHit {
+    fn from(h: &Hit) -> BriefHit {
+        BriefHit {
+            t: h.t,
+            object: h.object,
+            primitive: h.primitive,
+            normal: h.normal,
+        }
+    }
+}
+
+/// [`one_by_one`] with each hit cut down to a [`BriefHit`].
+pub fn one_by_one_brief<A: Aggregate + ?Sized>(
+    scene: &A,
+    rays: &[Ray64],
+    t_min: f64,
+    t_max: f64,
+    counts: &mut Counts,
+    out: &mut Vec<Option<BriefHit>>,
+) {
+    out.extend(rays.iter().map(|r| {
+        scene
+            .closest_hit(r, t_min, t_max, counts)
+            .map(|h| BriefHit::from(&h))
+    }));
 }
 
 /// What a test found, before it is turned into a [`Hit`] (only the winner is).
@@ -142,6 +195,10 @@ pub trait Primitives: Sync {
     }
     /// The full hit of what `test` found for primitive `k`.
     fn hit(&self, ray: &Ray64, k: usize, found: &Found) -> Hit;
+    /// The same cut down to a [`BriefHit`] (a set may skip what the brief hit leaves out).
+    fn brief(&self, ray: &Ray64, k: usize, found: &Found) -> BriefHit {
+        BriefHit::from(&self.hit(ray, k, found))
+    }
     /// Brute force's testing order: of two hits at the same `t` the smaller key wins.
     fn key(&self, k: usize) -> u64;
     /// Puts primitive `order[i]` at index `i` (a BVH stores each leaf's primitives together).
@@ -244,6 +301,11 @@ impl<'a, P: Primitives> Query<'a, P> {
     /// The full hit of the winner.
     pub fn hit(&self, best: Option<Best>) -> Option<Hit> {
         best.map(|b| self.prims.hit(self.ray, b.k, &b.found))
+    }
+
+    /// The winner's [`BriefHit`].
+    pub fn brief(&self, best: Option<Best>) -> Option<BriefHit> {
+        best.map(|b| self.prims.brief(self.ray, b.k, &b.found))
     }
 }
 
@@ -385,6 +447,21 @@ impl<P: Primitives> Aggregate for Built<P> {
             Built::Octree(o) => o.closest_hits(rays, t_min, t_max, c, out),
         }
     }
+
+    fn closest_briefs(
+        &self,
+        rays: &[Ray64],
+        t_min: f64,
+        t_max: f64,
+        c: &mut Counts,
+        out: &mut Vec<Option<BriefHit>>,
+    ) {
+        match self {
+            Built::Bvh(b) => b.closest_briefs(rays, t_min, t_max, c, out),
+            Built::Grid(g) => g.closest_briefs(rays, t_min, t_max, c, out),
+            Built::Octree(o) => o.closest_briefs(rays, t_min, t_max, c, out),
+        }
+    }
 }
 
 /// The primitives a structure over `shapes` is built over: a mesh's triangles one by one,
@@ -505,6 +582,22 @@ impl Aggregate for Accelerated {
                 built.closest_hits(rays, t_min, t_max, c, out)
             }
             _ => one_by_one(self, rays, t_min, t_max, c, out),
+        }
+    }
+
+    fn closest_briefs(
+        &self,
+        rays: &[Ray64],
+        t_min: f64,
+        t_max: f64,
+        c: &mut Counts,
+        out: &mut Vec<Option<BriefHit>>,
+    ) {
+        match &self.built {
+            Some(built) if self.unbounded.is_empty() => {
+                built.closest_briefs(rays, t_min, t_max, c, out)
+            }
+            _ => one_by_one_brief(self, rays, t_min, t_max, c, out),
         }
     }
 }

@@ -3,7 +3,7 @@
 //! other bounded shape is one primitive, and shapes without finite bounds are handed back to be
 //! tested by every ray.
 
-use super::{test_each, Found, Primitives};
+use super::{test_each, BriefHit, Found, Primitives};
 use crate::ray::aabb::Aabb;
 use crate::ray::counts::Counts;
 use crate::ray::hit::{Hit, Intersect};
@@ -189,6 +189,22 @@ impl Primitives for ShapeSet {
             (Found::Hit(h), _) => *h,
             // A triangle test always finds a triangle hit; this pairing does not occur.
             (Found::Triangle(h), Item::Shape(_)) => Hit::new(ray, h.t, -ray.direction, 0, None),
+        }
+    }
+
+    fn brief(&self, ray: &Ray64, k: usize, found: &Found) -> BriefHit {
+        match (found, &self.items[k]) {
+            // The normal as `triangle_hit` gives it, without the point and the barycentrics.
+            (Found::Triangle(h), Item::Triangle([a, b, c], _)) => {
+                let key = self.keys[k];
+                BriefHit {
+                    t: h.t,
+                    object: (key >> 32) as u32,
+                    primitive: key as u32,
+                    normal: Hit::unit_normal(ray, (*b - *a).cross(*c - *a)),
+                }
+            }
+            _ => BriefHit::from(&self.hit(ray, k, found)),
         }
     }
 

@@ -22,7 +22,7 @@
 
 use super::traverse::{down, up, Scaled};
 use super::{Bvh, Node};
-use crate::ray::accel::{one_by_one, Best, Primitives, Query};
+use crate::ray::accel::{Aggregate, Best, BriefHit, Primitives, Query};
 use crate::ray::counts::Counts;
 use crate::ray::hit::Hit;
 use crate::ray::ray::Ray64;
@@ -277,13 +277,52 @@ impl<P: Primitives> Bvh<P> {
         stack: &mut Stack,
         out: &mut Vec<Option<Hit>>,
     ) {
+        let found = |q: Option<&Query<P>>, b| q.and_then(|q| q.hit(b));
+        self.packet_into(rays, t_min, t_max, counts, stack, out, found, |h| h);
+    }
+
+    /// [`Bvh::closest_hits_packet`] with each hit cut down to a [`BriefHit`].
+    pub fn closest_briefs_packet(
+        &self,
+        rays: &[Ray64],
+        t_min: f64,
+        t_max: f64,
+        counts: &mut Counts,
+        stack: &mut Stack,
+        out: &mut Vec<Option<BriefHit>>,
+    ) {
+        let found = |q: Option<&Query<P>>, b| q.and_then(|q| q.brief(b));
+        let alone = |h: Option<Hit>| h.map(|h| BriefHit::from(&h));
+        self.packet_into(rays, t_min, t_max, counts, stack, out, found, alone);
+    }
+
+    /// The walk of a packet, each ray's result made by `found` from its query (if it reached
+    /// a leaf) and its winner; rays that cannot go as one packet are cast alone, their hits
+    /// made into results by `alone`.
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn packet_into<T>(
+        &self,
+        rays: &[Ray64],
+        t_min: f64,
+        t_max: f64,
+        counts: &mut Counts,
+        stack: &mut Stack,
+        out: &mut Vec<T>,
+        found: impl Fn(Option<&Query<P>>, Option<Best>) -> T,
+        alone: impl Fn(Option<Hit>) -> T,
+    ) {
         let n = rays.len().min(PACKET);
         if n == 0 {
             return;
         }
         let ray = |i: usize| &rays[i.min(n - 1)];
         let Some(mut lanes) = Lanes::new(&rays[..n], self.reach, t_min, t_max) else {
-            one_by_one(self, &rays[..n], t_min, t_max, counts, out);
+            out.extend(
+                rays[..n]
+                    .iter()
+                    .map(|r| alone(self.closest_hit(r, t_min, t_max, counts))),
+            );
             return;
         };
         // A ray's primitive-test constants are prepared when it first reaches a leaf: a ray
@@ -393,6 +432,6 @@ impl<P: Primitives> Bvh<P> {
         }
         counts.node_box += tests;
         // A ray with a hit reached a leaf, so its query is there.
-        out.extend((0..n).map(|i| queries[i].as_ref().and_then(|q| q.hit(best[i]))));
+        out.extend((0..n).map(|i| found(queries[i].as_ref(), best[i])));
     }
 }

@@ -14,7 +14,7 @@
 //! (an origin beyond about 10²⁰) is traversed without culling — slow, still exact.
 
 use super::{Bvh, Node, EMPTY};
-use crate::ray::accel::{Aggregate, Best, Primitives, Query};
+use crate::ray::accel::{Aggregate, Best, BriefHit, Primitives, Query};
 use crate::ray::counts::Counts;
 use crate::ray::hit::Hit;
 use crate::ray::ray::Ray64;
@@ -302,6 +302,20 @@ impl<P: Primitives> Aggregate for Bvh<P> {
         let mut stack = super::packet::Stack::default();
         for packet in rays.chunks(super::packet::PACKET) {
             self.closest_hits_packet(packet, t_min, t_max, counts, &mut stack, out);
+        }
+    }
+
+    fn closest_briefs(
+        &self,
+        rays: &[Ray64],
+        t_min: f64,
+        t_max: f64,
+        counts: &mut Counts,
+        out: &mut Vec<Option<BriefHit>>,
+    ) {
+        let mut stack = super::packet::Stack::default();
+        for packet in rays.chunks(super::packet::PACKET) {
+            self.closest_briefs_packet(packet, t_min, t_max, counts, &mut stack, out);
         }
     }
 }
