@@ -78,6 +78,30 @@ fn agree_on(structures: &[Structure], shapes: &[Shape], rays: &[Ray64], what: &s
     want.iter().filter(|h| h.is_some()).count()
 }
 
+/// The brief hits of `group` (ray `j` of it is ray `order[j]` of those `want` holds the hits
+/// of) carry the numbers of the full hits.
+fn briefs_agree(
+    a: &Accelerated,
+    group: &[Ray64],
+    order: &[usize],
+    want: &[Option<Hit>],
+    what: &str,
+) {
+    let mut brief = Vec::new();
+    a.closest_briefs(
+        group,
+        0.0,
+        f64::INFINITY,
+        &mut Counts::default(),
+        &mut brief,
+    );
+    assert_eq!(brief.len(), group.len());
+    for (j, &i) in order.iter().enumerate() {
+        let full = want[i].as_ref().map(BriefHit::from);
+        assert_eq!(brief[j], full, "{what}: ray {i}'s brief hit");
+    }
+}
+
 /// The rays cast together (`closest_hits`, which the BVH takes as packets) give each ray its
 /// own hit, bit for bit: in the order given, grouped by the signs of their directions (so the
 /// packets form even where neighbours in the list share no box), and in a bounded interval.
@@ -94,20 +118,7 @@ fn packets_agree(a: &Accelerated, rays: &[Ray64], want: &[Option<Hit>], what: &s
         for (k, &i) in order.iter().enumerate() {
             assert_eq!(got[k], want[i], "{what}: ray {i} in a packet ({label})");
         }
-        // The brief hits carry the full hits' numbers.
-        let mut brief = Vec::new();
-        a.closest_briefs(
-            &group,
-            0.0,
-            f64::INFINITY,
-            &mut Counts::default(),
-            &mut brief,
-        );
-        assert_eq!(brief.len(), rays.len());
-        for (k, &i) in order.iter().enumerate() {
-            let full = want[i].as_ref().map(BriefHit::from);
-            assert_eq!(brief[k], full, "{what}: ray {i}'s brief hit ({label})");
-        }
+        briefs_agree(a, &group, order, want, &format!("{what} ({label})"));
     }
     let group: Vec<Ray64> = by_octant.iter().map(|&i| rays[i]).collect();
     let (t_min, t_max) = (1.0, 30.0);
@@ -236,21 +247,7 @@ fn raydef_packets_give_every_ray_its_own_hit() {
             assert_eq!(got[j], alone[k], "ray {k}");
         }
         assert_eq!(got.iter().filter(|h| h.is_some()).count(), BUNNY_HITS);
-        let mut brief = Vec::new();
-        a.closest_briefs(
-            &group,
-            0.0,
-            f64::INFINITY,
-            &mut Counts::default(),
-            &mut brief,
-        );
-        for (j, &k) in order.iter().enumerate() {
-            assert_eq!(
-                brief[j],
-                alone[k].as_ref().map(BriefHit::from),
-                "ray {k}'s brief hit"
-            );
-        }
+        briefs_agree(&a, &group, &order, &alone, "bunny");
         // The packets test about as many triangles as the rays alone (they enter the same
         // leaves; only the order, and so the limits met on the way, can differ).
         let tests = c.primitive_tests() as f64 / rays.len() as f64;
