@@ -5,7 +5,7 @@
 
 use super::{Rendered, SceneEntry, Screen, Session, TraceEntry};
 use crate::error::Error;
-use crate::image::RgbaImage;
+use crate::image::{to_byte, RgbaImage};
 use crate::ray::accel::bvh::packet::TILE;
 use crate::ray::accel::compare::{self, CompareFigures};
 use crate::ray::accel::grid_trace::{self, GridTraversalRequest};
@@ -175,22 +175,21 @@ fn raycast(session: &mut Session, p: Raycast, screen: &Screen) -> Result<Rendere
     // Strips of rows, each cast tile by tile: neighbouring rays, which the BVH traces as one
     // packet.
     let ((tw, th), range) = (TILE, rows.range());
-    let mut pixels = Vec::new();
     let mut rays = Vec::new();
     let mut found = Vec::new();
     // The rays of a column share `s_x`, those of a row `s_y`: each is worked out once.
     let sx: Vec<f64> = (0..screen.width).map(|col| camera.sx(col)).collect();
     let mut sy = Vec::new();
+    let miss = [0.07f32, 0.08, 0.11].map(to_byte);
+    let width = screen.width as usize;
     for top in range.clone().step_by(th as usize) {
-        pixels.clear();
         rays.clear();
         let rows = top..(top + th).min(range.end);
         sy.clear();
         sy.extend(rows.clone().map(|row| camera.sy(row)));
         for left in (0..screen.width).step_by(tw as usize) {
-            for (row, &sy) in rows.clone().zip(&sy) {
+            for &sy in &sy {
                 for col in left..(left + tw).min(screen.width) {
-                    pixels.push((col, row));
                     rays.push(camera.ray_at(sx[col as usize], sy));
                 }
             }
@@ -200,18 +199,27 @@ fn raycast(session: &mut Session, p: Raycast, screen: &Screen) -> Result<Rendere
         scene
             .value
             .closest_briefs(&rays, 0.0, f64::INFINITY, &mut counts, &mut found);
-        for ((&(col, row), ray), hit) in pixels.iter().zip(&rays).zip(&found) {
-            let rgb = match hit {
-                Some(h) => {
-                    hits += 1;
-                    let pixel = row as u64 * screen.width as u64 + col as u64;
-                    digest += hit_hash(pixel, h.primitive, h.t);
-                    let s = (0.15 + 0.85 * h.normal.dot(ray.direction).abs()) as f32;
-                    [s, s * 0.93, s * 0.84]
+        // The pixels in the rays' order: tile by tile, row by row within a tile.
+        let mut k = 0;
+        for left in (0..screen.width).step_by(tw as usize) {
+            for row in rows.clone() {
+                let line = (row - range.start) as usize * width;
+                for col in left..(left + tw).min(screen.width) {
+                    let rgb = match &found[k] {
+                        Some(h) => {
+                            hits += 1;
+                            let pixel = row as u64 * screen.width as u64 + col as u64;
+                            digest += hit_hash(pixel, h.primitive, h.t);
+                            let s = (0.15 + 0.85 * h.normal.dot(rays[k].direction).abs()) as f32;
+                            [s, s * 0.93, s * 0.84].map(to_byte)
+                        }
+                        None => miss,
+                    };
+                    k += 1;
+                    let i = 4 * (line + col as usize);
+                    img.pixels[i..i + 4].copy_from_slice(&[rgb[0], rgb[1], rgb[2], 255]);
                 }
-                None => [0.07, 0.08, 0.11],
-            };
-            img.set_rgb(col, row - range.start, rgb);
+            }
         }
     }
     let stats = RaycastStats {
