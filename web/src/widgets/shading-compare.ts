@@ -100,8 +100,10 @@ export const mount: MountFn = (root, ctx) => {
       },
       () => {
         dragging = false;
-        // The drag may have shown previews: finish with a full frame; then measure the curves.
-        if (shownSide !== FULL) changed();
+        // The drag may have asked for previews: finish with a full frame; then measure the
+        // curves. (Judged by the last frame asked for, not the last shown: a preview still on
+        // its way when the drag ends would otherwise be the frame that stays.)
+        if (askedSide !== FULL) changed();
         else scheduleExperiment();
       },
     );
@@ -147,14 +149,14 @@ export const mount: MountFn = (root, ctx) => {
   // Frames: while dragging, if a full frame has proved too slow, previews at a quarter of the
   // pixels, and the full frame when the drag ends.
   let dragging = false;
-  let shownSide = 0;
+  /** The side of the last frame asked for (a newer request drops the older ones' replies). */
+  let askedSide = 0;
   let fullFrames = 0;
   let fullCoreMs = 0;
   async function frame(side: number) {
     const t0 = performance.now();
     const r = await kit.call(ctx.engine.render('shading-compare', ENTRY.name, CORE.params(state), side, side));
     if (!r) return;
-    shownSide = side;
     // The first frame pays for the engine's warm-up; it does not say how fast frames are.
     if (side === FULL && fullFrames++ > 0) fullCoreMs = r.coreMs;
     const st = r.stats as unknown as CompareStats;
@@ -172,7 +174,8 @@ export const mount: MountFn = (root, ctx) => {
   /** Renders the new state; `report`: a change worth sharing (not the state a link restored). */
   function changed(report = true) {
     if (report) kit.report(snapshot());
-    void frame(dragging && fullCoreMs > BUDGET_MS ? PREVIEW : FULL);
+    askedSide = dragging && fullCoreMs > BUDGET_MS ? PREVIEW : FULL;
+    void frame(askedSide);
     // Measuring occupies the engine for a while: not in the middle of a drag.
     if (dragging) cancelMeasure();
     else scheduleExperiment();
