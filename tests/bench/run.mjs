@@ -383,7 +383,7 @@ try {
     } catch (e) {
       peer.error = String(e);
     }
-    // One round of a turn; the peer's quarter is `null` once the peer has failed.
+    // The peer's quarter `q`: its milliseconds and hits, or `null` once the peer has failed.
     const quarter = (q) => {
       if (!peerQuarter) return null;
       try {
@@ -403,20 +403,17 @@ try {
         const r = quarter(q);
         if (r) (ms += r[0], hits += r[1]);
       }
-      if (!peerQuarter) return null;
-      peer.hits = hits;
-      if (keep) peer.frame.push(ms);
-      return { one: one.frame.slice(a), all: all.frame.slice(b), oneCore: one.core.slice(a), allCore: all.core.slice(b), allBands: all.bands_ms.slice(b), allEnds: all.band_ends.slice(b), peer: keep ? ms : null };
+      const peerMs = peerQuarter ? ms : null;
+      if (peerQuarter) peer.hits = hits;
+      if (keep && peerMs !== null) peer.frame.push(peerMs);
+      return { one: one.frame.slice(a), all: all.frame.slice(b), oneCore: one.core.slice(a), allCore: all.core.slice(b), allBands: all.bands_ms.slice(b), allEnds: all.band_ends.slice(b), peer: keep ? peerMs : null };
     }
     // Warm-up: one turn, not kept.
     await turn(false);
     const turns = Math.max(3, Math.round(frames / 4));
     // Each turn's frames, for the ratio of ours to the peer's within a turn.
     const byTurn = [];
-    for (let t = 0; t < turns; t++) {
-      const r = await turn(true);
-      byTurn.push(r ?? { one: one.frame.slice(-4), all: all.frame.slice(-4), oneCore: one.core.slice(-4), allCore: all.core.slice(-4), allBands: all.bands_ms.slice(-4), allEnds: all.band_ends.slice(-4), peer: null });
-    }
+    for (let t = 0; t < turns; t++) byTurn.push(await turn(true));
     return { one, all, peer, byTurn, workers: engine.size };
   }, { frames: Math.max(10, Math.round(FRAMES / 2)), base, raydef, bunny });
   const rays = raydef.width * raydef.height;
